@@ -1,0 +1,1 @@
+# pfilt: the drop-in picture filter (library, program, tests).

@@ -1,0 +1,18 @@
+# The rad library: every *.cpp here except the *_test.cpp files; its unit tests
+# are those files. Programs over it live in rad/programs/.
+file(GLOB RAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB RAD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(REMOVE_ITEM RAD_SOURCES ${RAD_TESTS})
+
+add_library(rad ${RAD_SOURCES})
+target_include_directories(rad PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rad PUBLIC PNG::PNG OpenEXR::OpenEXR)
+
+add_executable(rad_test ${RAD_TESTS})
+target_link_libraries(rad_test PRIVATE rad GTest::gtest_main)
+target_compile_definitions(rad_test PRIVATE CAPICT_SHARED_DIR="${CAPICT_SHARED_DIR}")
+gtest_discover_tests(rad_test DISCOVERY_TIMEOUT 60)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/programs/CMakeLists.txt)
+  add_subdirectory(programs)
+endif()
