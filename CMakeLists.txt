@@ -12,6 +12,10 @@ endif()
 
 option(CAPICT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CAPICT_BENCH "Build the benchmarks under bench/" ON)
+option(CAPICT_FUZZ "Build the libFuzzer targets (needs clang); implies ASan+UBSan" OFF)
+if(CAPICT_FUZZ)
+  set(CAPICT_SANITIZE ON)
+endif()
 
 add_compile_options(-Wall -Wextra)
 if(CAPICT_SANITIZE)

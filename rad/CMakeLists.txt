@@ -16,3 +16,7 @@ gtest_discover_tests(rad_test DISCOVERY_TIMEOUT 60)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/programs/CMakeLists.txt)
   add_subdirectory(programs)
 endif()
+
+if(CAPICT_FUZZ)
+  add_subdirectory(fuzz)
+endif()

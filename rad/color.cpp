@@ -1,6 +1,7 @@
 #include "rad/color.h"
 
 #include <cmath>
+#include <cstring>
 
 namespace rad {
 
@@ -22,9 +23,14 @@ Rgbe encodeRgbe(const Color& color) {
   if (b > d) d = b;
   Rgbe out;
   if (d <= 1e-32) return out;
-  int e = 0;
-  const double f = std::frexp(d, &e);
-  const double s = f * 256.0 / d;
+  // frexp(d) = (f, e) and s = f*256/d, which is exactly 2^(8-e); both come
+  // straight from the bits of d (normal, since d > 1e-32), without libm calls.
+  uint64_t bits;
+  std::memcpy(&bits, &d, sizeof bits);
+  const int e = static_cast<int>((bits >> 52) & 0x7ff) - 1022;
+  const uint64_t s_bits = static_cast<uint64_t>(1023 + 8 - e) << 52;
+  double s;
+  std::memcpy(&s, &s_bits, sizeof s);
   out.m[0] = r > 0 ? static_cast<uint8_t>(static_cast<int>(r * s)) : 0;
   out.m[1] = g > 0 ? static_cast<uint8_t>(static_cast<int>(g * s)) : 0;
   out.m[2] = b > 0 ? static_cast<uint8_t>(static_cast<int>(b * s)) : 0;

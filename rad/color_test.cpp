@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rad {
@@ -46,6 +47,31 @@ TEST(Color, EveryNormalisedPixelSurvivesDecodeAndEncode) {
         if (std::max({c[0], c[1], c[2]}) <= 1e-32f) continue;
         ASSERT_EQ(encodeRgbe(c), p) << "m=" << m << " o=" << o << " e=" << e;
       }
+}
+
+// Radiance's setcolr written the slow way, to check the bit-level encoder.
+Rgbe referenceSetcolr(double r, double g, double b) {
+  double d = std::max({r, g, b});
+  if (d <= 1e-32) return Rgbe{};
+  int e;
+  d = std::frexp(d, &e) * 256.0 / d;
+  return bytes(r > 0 ? int(r * d) : 0, g > 0 ? int(g * d) : 0, b > 0 ? int(b * d) : 0, e + 128);
+}
+
+TEST(Color, FastEncoderEqualsFrexpDefinition) {
+  uint32_t state = 7;
+  auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return state;
+  };
+  for (int i = 0; i < 200000; ++i) {
+    const int scale = static_cast<int>(next() % 200) - 100;
+    float c[3];
+    for (float& v : c) v = std::ldexp((next() >> 8) / 16777216.f, scale) * ((next() & 15) ? 1.f : -1.f);
+    if (i % 17 == 0) c[1] = c[0];
+    ASSERT_EQ(encodeRgbe({c[0], c[1], c[2]}), referenceSetcolr(c[0], c[1], c[2]))
+        << c[0] << " " << c[1] << " " << c[2];
+  }
 }
 
 TEST(Color, BrightnessUsesRadianceCoefficients) {

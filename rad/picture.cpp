@@ -51,18 +51,34 @@ std::vector<Rgbe> readScanlines(ByteInput& in, const Resolution& res) {
 
 Picture readPicture(ByteInput& in) {
   PictureStart start = readPictureStart(in);
-  std::vector<Rgbe> scans = readScanlines(in, start.resolution);
+  const Resolution& r = start.resolution;
   Picture pic;
   pic.header = std::move(start.header);
-  pic.file_resolution = start.resolution;
-  pic.width = start.resolution.xres;
-  pic.height = start.resolution.yres;
-  pic.pixels.resize(scans.size());
-  const Resolution& r = start.resolution;
+  pic.file_resolution = r;
+  pic.width = r.xres;
+  pic.height = r.yres;
   const int len = r.scanLength(), n = r.numScans();
-  for (int s = 0; s < n; ++s)
-    for (int p = 0; p < len; ++p)
-      pic.pixels[r.canonicalIndex(s, p)] = decodeRgbe(scans[static_cast<size_t>(s) * len + p]);
+  // Scanlines are decoded straight into place. The buffer grows with the data
+  // read (one reserve for files whose size vouches for the declared size), so a
+  // short stream cannot make us allocate for a huge picture.
+  const size_t total = static_cast<size_t>(len) * n;
+  if (in.remainingHint() >= 0 && static_cast<size_t>(in.remainingHint()) >= total / 64)
+    pic.pixels.reserve(total);
+  if (r.orientation != kStandardOrientation) {
+    // Any scanline may land anywhere in canonical order: collect them first.
+    const std::vector<Rgbe> scans = readScanlines(in, r);
+    pic.pixels.resize(total);
+    for (int s = 0; s < n; ++s)
+      for (int p = 0; p < len; ++p)
+        pic.pixels[r.canonicalIndex(s, p)] = decodeRgbe(scans[static_cast<size_t>(s) * len + p]);
+    return pic;
+  }
+  std::vector<Rgbe> line(static_cast<size_t>(len));
+  for (int s = 0; s < n; ++s) {
+    readScanline(in, line.data(), len, s);
+    for (int p = 0; p < len; ++p) pic.pixels.push_back(decodeRgbe(line[p]));
+  }
+  pic.pixels.resize(total);
   return pic;
 }
 
@@ -84,19 +100,27 @@ std::vector<uint8_t> encodePicture(const Header& header, const Resolution& res,
                                    const std::vector<Rgbe>& scan_pixels) {
   std::vector<uint8_t> out;
   const std::string head = formatHeader(header) + formatResolution(res);
-  out.insert(out.end(), head.begin(), head.end());
-  out.reserve(out.size() + scan_pixels.size() * 2);
   const int len = res.scanLength(), n = res.numScans();
+  out.reserve(head.size() + static_cast<size_t>(n) * (8 + 4 * (static_cast<size_t>(len) + len / 128 + 1)));
+  out.insert(out.end(), head.begin(), head.end());
   for (int s = 0; s < n; ++s) encodeScanline(scan_pixels.data() + static_cast<size_t>(s) * len, len, out);
   return out;
 }
 
 std::vector<uint8_t> encodePicture(const Picture& pic, const Header& header, int orientation) {
-  Resolution res{orientation, pic.width, pic.height};
-  std::vector<Color> ordered = toFileOrder(pic, res);
-  std::vector<Rgbe> scans(ordered.size());
-  for (size_t i = 0; i < ordered.size(); ++i) scans[i] = encodeRgbe(ordered[i]);
-  return encodePicture(header, res, scans);
+  const Resolution res{orientation, pic.width, pic.height};
+  std::vector<uint8_t> out;
+  const std::string head = formatHeader(header) + formatResolution(res);
+  const int len = res.scanLength(), n = res.numScans();
+  // The worst case, so the buffer never moves; pages never written cost nothing.
+  out.reserve(head.size() + static_cast<size_t>(n) * (8 + 4 * (static_cast<size_t>(len) + len / 128 + 1)));
+  out.insert(out.end(), head.begin(), head.end());
+  std::vector<Rgbe> line(static_cast<size_t>(len));
+  for (int s = 0; s < n; ++s) {
+    for (int p = 0; p < len; ++p) line[p] = encodeRgbe(pic.pixels[res.canonicalIndex(s, p)]);
+    encodeScanline(line.data(), len, out);
+  }
+  return out;
 }
 
 Header outputHeader(const Header& input, const std::vector<std::string>& argv,

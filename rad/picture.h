@@ -27,7 +27,7 @@ struct Picture {
 };
 
 // Largest picture accepted, in pixels, to bound memory before any data is read.
-constexpr long kMaxPicturePixels = 1L << 30;
+constexpr long kMaxPicturePixels = 1L << 28;
 
 // What readPictureStart() leaves: the header and resolution, positioned at the
 // first scanline record.

@@ -22,6 +22,7 @@ bool parseSize(const std::string& s, size_t at, int& value) {
     ++i;
   }
   if (v <= 0) return false;
+  if (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i]))) return false;
   value = static_cast<int>(v);
   return true;
 }

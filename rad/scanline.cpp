@@ -78,19 +78,24 @@ void readScanline(ByteInput& in, Rgbe* px, int length, int scan) {
 }
 
 void encodeScanline(const Rgbe* px, int length, std::vector<uint8_t>& out) {
+  const size_t start = out.size();
   if (length < kMinEncodedLength || length > kMaxEncodedLength) {
-    const auto* b = reinterpret_cast<const uint8_t*>(px);
-    out.insert(out.end(), b, b + 4 * static_cast<size_t>(length));
+    out.resize(start + 4 * static_cast<size_t>(length));
+    std::memcpy(out.data() + start, px, 4 * static_cast<size_t>(length));
     return;
   }
-  out.push_back(2);
-  out.push_back(2);
-  out.push_back(static_cast<uint8_t>(length >> 8));
-  out.push_back(static_cast<uint8_t>(length & 255));
+  // Worst case: every byte literal, one count byte per 128 of them.
+  out.resize(start + 4 + 4 * (static_cast<size_t>(length) + length / 128 + 1));
+  uint8_t* o = out.data() + start;
+  *o++ = 2;
+  *o++ = 2;
+  *o++ = static_cast<uint8_t>(length >> 8);
+  *o++ = static_cast<uint8_t>(length & 255);
   for (int c = 0; c < 4; ++c) {
     auto v = [&](int k) { return px[k].m[c]; };
     int j = 0;
     while (j < length) {
+      // The next run of at least kMinRun equal bytes starts at `beg`.
       int beg = j, cnt = 1;
       while (beg < length) {
         cnt = 1;
@@ -98,28 +103,30 @@ void encodeScanline(const Rgbe* px, int length, std::vector<uint8_t>& out) {
         if (cnt >= kMinRun) break;
         beg += cnt;
       }
+      // A gap of 2 or 3 equal bytes is itself written as a short run.
       if (beg - j > 1 && beg - j < kMinRun) {
         int k = j + 1;
         while (k < beg && v(k) == v(j)) ++k;
         if (k == beg) {
-          out.push_back(static_cast<uint8_t>(128 + beg - j));
-          out.push_back(v(j));
+          *o++ = static_cast<uint8_t>(128 + beg - j);
+          *o++ = v(j);
           j = beg;
         }
       }
       while (j < beg) {
         const int n = std::min(beg - j, 128);
-        out.push_back(static_cast<uint8_t>(n));
-        for (int k = 0; k < n; ++k) out.push_back(v(j + k));
+        *o++ = static_cast<uint8_t>(n);
+        for (int k = 0; k < n; ++k) *o++ = v(j + k);
         j += n;
       }
       if (cnt >= kMinRun) {
-        out.push_back(static_cast<uint8_t>(128 + cnt));
-        out.push_back(v(beg));
+        *o++ = static_cast<uint8_t>(128 + cnt);
+        *o++ = v(beg);
         j = beg + cnt;
       }
     }
   }
+  out.resize(static_cast<size_t>(o - out.data()));
 }
 
 int64_t minScanlineBytes(int length) {

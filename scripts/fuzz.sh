@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (ASan+UBSan) and runs each for
+# SECONDS (default 20) from a seed corpus of small pictures we write ourselves
+# plus, when present, ../shared's encodings. Skips with a message without clang.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-20}
+if ! command -v clang++ >/dev/null 2>&1; then
+  echo "fuzz: clang++ not found; skipping the fuzzers"
+  exit 0
+fi
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCAPICT_FUZZ=ON -DCAPICT_BENCH=OFF >/dev/null
+cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz
+corpus=build-fuzz/corpus/picture
+mkdir -p "$corpus"
+if [ -d ../shared/radiance-test/encodings ]; then
+  for f in base flat oldrle rot_cw xyze; do cp -f "../shared/radiance-test/encodings/$f.hdr" "$corpus/" 2>/dev/null || true; done
+fi
+printf '#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 2\n\x80\x80\x80\x81\x80\x80\x80\x81\x01\x01\x01\x02' > "$corpus/tiny.hdr"
+ASAN_OPTIONS=detect_leaks=1 build-fuzz/rad/fuzz/picture_reader_fuzz -max_total_time="$seconds" \
+  -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12

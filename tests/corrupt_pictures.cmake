@@ -1,0 +1,4 @@
+add_executable(corrupt_pictures_test ${CMAKE_CURRENT_LIST_DIR}/corrupt_pictures_test.cpp)
+target_link_libraries(corrupt_pictures_test PRIVATE rad GTest::gtest_main)
+target_compile_definitions(corrupt_pictures_test PRIVATE CAPICT_SHARED_DIR="${CAPICT_SHARED_DIR}")
+gtest_discover_tests(corrupt_pictures_test DISCOVERY_TIMEOUT 60)
