@@ -1,0 +1,50 @@
+#include "pfilt/lamps.h"
+
+#include <gtest/gtest.h>
+
+#include "rad/error.h"
+
+namespace pfilt {
+namespace {
+
+constexpr const char* kTable =
+    "# comment\n"
+    "/warm[- ]white/ .436 .406 .85\n"
+    "/ww/ (warm white)\n"
+    "\n"
+    "/white\\>.*\\<fluor/ .41 .398 .85\n"
+    "/xenon/ .324 .324 1\n";
+
+TEST(Lamps, MatchesFirstPatternIgnoringCase) {
+  const LampTable t = LampTable::parse(kTable, "test.tab");
+  const auto warm = t.match("Warm-White 40W");
+  ASSERT_TRUE(warm);
+  EXPECT_GT((*warm)[0], (*warm)[2]);  // warm: more red than blue
+  EXPECT_EQ(t.match("ww"), warm);
+  EXPECT_TRUE(t.match("white fluorescent"));
+  EXPECT_FALSE(t.match("whitefluor"));  // \> and \< need word edges
+  EXPECT_FALSE(t.match("sodium"));
+}
+
+TEST(Lamps, XyYToRgbKeepsLuminance) {
+  const LampTable t = LampTable::parse(kTable, "test.tab");
+  const auto xenon = t.match("xenon");
+  ASSERT_TRUE(xenon);
+  EXPECT_NEAR(rad::brightness(*xenon), 1.0, 1e-4);
+}
+
+TEST(Lamps, Errors) {
+  EXPECT_THROW(LampTable::parse("/unclosed .3 .3 1\n", "t"), rad::FormatError);
+  EXPECT_THROW(LampTable::parse("/a/ (nothing)\n", "t"), rad::FormatError);
+  EXPECT_THROW(LampTable::parse("/a/ .3 x\n", "t"), rad::FormatError);
+  EXPECT_THROW(LampTable::load("no-such-lamp.tab", "/nonexistent"), rad::FormatError);
+}
+
+TEST(Lamps, EdSyntax) {
+  EXPECT_EQ(edToEcmascript("a\\<b\\>c"), "a\\bb\\bc");
+  EXPECT_EQ(edToEcmascript("f(x)+"), "f\\(x\\)\\+");
+  EXPECT_EQ(edToEcmascript("\\(g\\)"), "(g)");
+}
+
+}  // namespace
+}  // namespace pfilt
