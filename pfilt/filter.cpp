@@ -111,7 +111,7 @@ std::vector<const rad::Color*> fetchRows(ScanlineSource& in, const std::vector<i
 }
 
 Image boxFilter(ScanlineSource& in, const Setup& s) {
-  Image out{s.ncols, s.nrows, std::vector<rad::Color>(static_cast<size_t>(s.ncols) * s.nrows)};
+  Image out{s.ncols, s.nrows, rad::LargeBuffer<rad::Color>(static_cast<size_t>(s.ncols) * s.nrows)};
   std::vector<std::vector<BoxColumn>> cols(s.ncols);
   for (int c = 0; c < s.ncols; ++c) cols[c] = boxColumns(s, c);
   in.reserveWindow(largestWindow(s, [&s](int r) { return boxRows(s, r); }));
@@ -147,7 +147,7 @@ std::vector<Tap> gaussRows(const Setup& s, int r) {
 }
 
 Image gaussFilter(ScanlineSource& in, const Setup& s, const GaussTable& gauss) {
-  Image out{s.ncols, s.nrows, std::vector<rad::Color>(static_cast<size_t>(s.ncols) * s.nrows)};
+  Image out{s.ncols, s.nrows, rad::LargeBuffer<rad::Color>(static_cast<size_t>(s.ncols) * s.nrows)};
   std::vector<std::vector<Tap>> cols(s.ncols);
   for (int c = 0; c < s.ncols; ++c) cols[c] = gaussColumns(s, c);
   in.reserveWindow(largestWindow(s, [&s](int r) { return gaussRows(s, r); }));
@@ -199,7 +199,7 @@ class ThresholdFilter {
 
   Image run() {
     const Setup& s = s_;
-    out_ = Image{s.ncols, s.nrows, std::vector<rad::Color>(static_cast<size_t>(s.ncols) * s.nrows)};
+    out_ = Image{s.ncols, s.nrows, rad::LargeBuffer<rad::Color>(static_cast<size_t>(s.ncols) * s.nrows)};
     std::vector<std::vector<BoxColumn>> cols(s.ncols);
     for (int c = 0; c < s.ncols; ++c) cols[c] = boxColumns(s, c);
     // Grey box-filtered values of every output pixel guide the spreading.

@@ -6,13 +6,14 @@
 #include <vector>
 
 #include "rad/color.h"
+#include "rad/large_buffer.h"
 
 namespace pfilt {
 
 // Pixels in file order: `height` scanlines of `width` pixels.
 struct Image {
   int width = 0, height = 0;
-  std::vector<rad::Color> pixels;
+  rad::LargeBuffer<rad::Color> pixels;
   const rad::Color* row(int y) const { return pixels.data() + static_cast<std::size_t>(y) * width; }
   rad::Color* row(int y) { return pixels.data() + static_cast<std::size_t>(y) * width; }
 };

@@ -17,7 +17,7 @@ Image ramp(int w, int h) {
 }
 
 Image constant(int w, int h, float v) {
-  return Image{w, h, std::vector<rad::Color>(static_cast<size_t>(w) * h, rad::Color(v, v, v))};
+  return Image{w, h, rad::LargeBuffer<rad::Color>(static_cast<size_t>(w) * h, rad::Color(v, v, v))};
 }
 
 TEST(BoxFilter, AveragesIntegerBlocks) {

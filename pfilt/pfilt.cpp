@@ -118,7 +118,7 @@ class ExposedScanlines : public ScanlineSource {
       : width_(width), height_(height), exposure_(exposure), hot_(hot),
         spread_factor_(spread_factor) {}
 
-  void readFrom(const std::vector<rad::Rgbe>& raw) { raw_ = &raw; }
+  void readFrom(const rad::LargeBuffer<rad::Rgbe>& raw) { raw_ = &raw; }
   void streamFrom(rad::ByteInput& in) {
     stream_ = &in;
     line_.resize(static_cast<size_t>(width_));
@@ -162,7 +162,7 @@ class ExposedScanlines : public ScanlineSource {
   std::array<float, 3> exposure_;
   const std::vector<HotPixel>& hot_;
   double spread_factor_;
-  const std::vector<rad::Rgbe>* raw_ = nullptr;
+  const rad::LargeBuffer<rad::Rgbe>* raw_ = nullptr;
   rad::ByteInput* stream_ = nullptr;
   std::vector<rad::Rgbe> line_;
   int next_ = 0;  // next scanline of the stream
@@ -171,14 +171,9 @@ class ExposedScanlines : public ScanlineSource {
   std::vector<int> held_;  // which scanline each slot holds
 };
 
-// All scanlines in file order. A regular file's size was checked against the
-// picture size, so its pixels can be allocated at once; a stream grows.
-std::vector<rad::Rgbe> readRaw(rad::ByteInput& in, const rad::Resolution& res) {
-  const int len = res.scanLength(), n = res.numScans();
-  if (in.remainingHint() < 0) return rad::readScanlines(in, res);
-  std::vector<rad::Rgbe> raw(static_cast<size_t>(len) * n);
-  for (int s = 0; s < n; ++s) rad::readScanline(in, raw.data() + static_cast<size_t>(s) * len, len, s);
-  return raw;
+// All scanlines in file order (rad grows the buffer with the data read).
+rad::LargeBuffer<rad::Rgbe> readRaw(rad::ByteInput& in, const rad::Resolution& res) {
+  return rad::readScanlines(in, res);
 }
 
 rad::Resolution outputResolution(const rad::Resolution& in, const Geometry& g) {
@@ -227,7 +222,7 @@ std::vector<uint8_t> runPfilt(const Options& o, rad::ByteInput& in, const Enviro
   // One pass streams the input. Two passes read a file twice, as real pfilt
   // does (cheaper than holding the raw pixels); only a stream is kept in memory.
   const bool keep_raw = !o.single_pass && !reopen;
-  const std::vector<rad::Rgbe> raw = keep_raw ? readRaw(in, res) : std::vector<rad::Rgbe>{};
+  const rad::LargeBuffer<rad::Rgbe> raw = keep_raw ? readRaw(in, res) : rad::LargeBuffer<rad::Rgbe>{};
 
   double average = kTargetBrightness;
   Survey survey;
@@ -289,7 +284,7 @@ std::vector<uint8_t> runPfilt(const Options& o, rad::ByteInput& in, const Enviro
   if (!nearlyEqual(corr[0], corr[1]) || !nearlyEqual(corr[1], corr[2]))
     out_header.add(rad::colorCorrLine(corr));
 
-  std::vector<rad::Rgbe> encoded(out.pixels.size());
+  rad::LargeBuffer<rad::Rgbe> encoded(out.pixels.size());
   for (size_t i = 0; i < encoded.size(); ++i) encoded[i] = rad::encodeRgbe(out.pixels[i]);
   return rad::encodePicture(out_header, outputResolution(res, g), encoded);
 }

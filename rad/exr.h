@@ -10,6 +10,7 @@
 
 #include "rad/color.h"
 #include "rad/header.h"
+#include "rad/large_buffer.h"
 
 namespace rad {
 
@@ -56,7 +57,7 @@ void writeExrFile(const std::string& path, int width, int height,
 
 struct ExrImage {
   int width = 0, height = 0;
-  std::vector<Color> pixels;  // row 0 at the top (the data window's top row)
+  LargeBuffer<Color> pixels;  // row 0 at the top (the data window's top row)
   ExrPixelType stored_type = ExrPixelType::kFloat;  // of the layer's R channel
   std::optional<Primaries> primaries;               // the chromaticities attribute
   double pixel_aspect = 1.0;                        // Radiance sense (height/width)

@@ -16,11 +16,11 @@ namespace {
 namespace fs = std::filesystem;
 
 // Every value an RGBE pixel can decode to is exact in float; make a spread of them.
-std::vector<Color> rgbeValues(int n, unsigned seed) {
+LargeBuffer<Color> rgbeValues(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> mant(0.f, 1.f);
   std::uniform_int_distribution<int> ex(-20, 20);
-  std::vector<Color> v(static_cast<size_t>(n));
+  LargeBuffer<Color> v(static_cast<size_t>(n));
   for (auto& c : v) {
     const float s = std::ldexp(1.f, ex(rng));
     c = decodeRgbe(encodeRgbe(Color{mant(rng) * s, mant(rng) * s, mant(rng) * s}));
@@ -126,7 +126,7 @@ TEST(Exr, BadArgumentsThrow) {
 }
 
 TEST(Exr, CorruptFilesThrowFormatErrorWithName) {
-  const std::vector<Color> px = rgbeValues(64 * 64, 6);
+  const LargeBuffer<Color> px = rgbeValues(64 * 64, 6);
   const auto good = encodeExr(64, 64, {{"", px}});
   std::vector<std::vector<uint8_t>> bad = {
       {},
@@ -151,7 +151,7 @@ TEST(Exr, CorruptFilesThrowFormatErrorWithName) {
 TEST(Exr, WriteFileLeavesNoPartialFile) {
   const fs::path dir = fs::temp_directory_path() / ("exr_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::vector<Color> px(6, Color{1, 1, 1});
+  const LargeBuffer<Color> px(6, Color{1, 1, 1});
   const fs::path ok = dir / "ok.exr";
   writeExrFile(ok.string(), 3, 2, {{"", px}});
   EXPECT_EQ(readExrFile(ok.string()).pixels, px);

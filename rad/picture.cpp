@@ -35,12 +35,16 @@ PictureStart readPictureStart(ByteInput& in) {
   return s;
 }
 
-std::vector<Rgbe> readScanlines(ByteInput& in, const Resolution& res) {
+LargeBuffer<Rgbe> readScanlines(ByteInput& in, const Resolution& res) {
   const int len = res.scanLength(), n = res.numScans();
-  std::vector<Rgbe> out;
-  // Grow with the data actually read rather than trusting the declared size, so
-  // a short stream cannot make us allocate for a huge picture.
-  out.reserve(std::min<size_t>(static_cast<size_t>(len) * n, size_t{1} << 20));
+  LargeBuffer<Rgbe> out;
+  // Trust the declared size only as far as the input can plausibly hold it
+  // (real pictures compress far less than 64:1); otherwise grow with the data
+  // read, so a short input cannot make us allocate for a huge picture.
+  const size_t total = static_cast<size_t>(len) * n;
+  const int64_t remaining = in.remainingHint();
+  const bool plausible = remaining >= 0 && static_cast<size_t>(remaining) >= total / 16;
+  out.reserve(plausible ? total : std::min<size_t>(total, size_t{1} << 20));
   std::vector<Rgbe> line(static_cast<size_t>(len));
   for (int s = 0; s < n; ++s) {
     readScanline(in, line.data(), len, s);
@@ -62,11 +66,11 @@ Picture readPicture(ByteInput& in) {
   // read (one reserve for files whose size vouches for the declared size), so a
   // short stream cannot make us allocate for a huge picture.
   const size_t total = static_cast<size_t>(len) * n;
-  if (in.remainingHint() >= 0 && static_cast<size_t>(in.remainingHint()) >= total / 64)
+  if (in.remainingHint() >= 0 && static_cast<size_t>(in.remainingHint()) >= total * 4 / 64)
     pic.pixels.reserve(total);
   if (r.orientation != kStandardOrientation) {
     // Any scanline may land anywhere in canonical order: collect them first.
-    const std::vector<Rgbe> scans = readScanlines(in, r);
+    const LargeBuffer<Rgbe> scans = readScanlines(in, r);
     pic.pixels.resize(total);
     for (int s = 0; s < n; ++s)
       for (int p = 0; p < len; ++p)
@@ -87,8 +91,8 @@ Picture readPictureFile(const std::string& path) {
   return readPicture(in);
 }
 
-std::vector<Color> toFileOrder(const Picture& pic, const Resolution& res) {
-  std::vector<Color> out(pic.pixels.size());
+LargeBuffer<Color> toFileOrder(const Picture& pic, const Resolution& res) {
+  LargeBuffer<Color> out(pic.pixels.size());
   const int len = res.scanLength(), n = res.numScans();
   for (int s = 0; s < n; ++s)
     for (int p = 0; p < len; ++p)
@@ -97,7 +101,7 @@ std::vector<Color> toFileOrder(const Picture& pic, const Resolution& res) {
 }
 
 std::vector<uint8_t> encodePicture(const Header& header, const Resolution& res,
-                                   const std::vector<Rgbe>& scan_pixels) {
+                                   std::span<const Rgbe> scan_pixels) {
   std::vector<uint8_t> out;
   const std::string head = formatHeader(header) + formatResolution(res);
   const int len = res.scanLength(), n = res.numScans();

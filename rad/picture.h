@@ -1,11 +1,13 @@
 #pragma once
 // A whole Radiance picture in memory, and reading and writing it.
+#include <span>
 #include <string>
 #include <vector>
 
 #include "rad/byte_io.h"
 #include "rad/color.h"
 #include "rad/header.h"
+#include "rad/large_buffer.h"
 #include "rad/resolution.h"
 
 namespace rad {
@@ -18,7 +20,7 @@ struct Picture {
   int width = 0, height = 0;
   // Canonical order: row 0 is the top of the image, each row left to right.
   // Values as stored (EXPOSURE not undone): RGB, or XYZ for XYZE pictures.
-  std::vector<Color> pixels;
+  LargeBuffer<Color> pixels;
 
   Color& at(int x, int row_from_top) { return pixels[static_cast<size_t>(row_from_top) * width + x]; }
   const Color& at(int x, int row_from_top) const {
@@ -41,19 +43,19 @@ struct PictureStart {
 PictureStart readPictureStart(ByteInput& in);
 
 // Reads the scanline records after readPictureStart(), in file order (RGBE bytes).
-std::vector<Rgbe> readScanlines(ByteInput& in, const Resolution& res);
+LargeBuffer<Rgbe> readScanlines(ByteInput& in, const Resolution& res);
 
 // Reads a whole picture. Throws FormatError/IoError naming the input.
 Picture readPicture(ByteInput& in);
 Picture readPictureFile(const std::string& path);  // "-" is stdin
 
 // Canonical pixels reordered into the scanline order of `res` (same image size).
-std::vector<Color> toFileOrder(const Picture& pic, const Resolution& res);
+LargeBuffer<Color> toFileOrder(const Picture& pic, const Resolution& res);
 
 // Encodes a header (written as given, ending with the empty line), the
 // resolution line and the scanlines. `scan_pixels` are in file order for `res`.
 std::vector<uint8_t> encodePicture(const Header& header, const Resolution& res,
-                                   const std::vector<Rgbe>& scan_pixels);
+                                   std::span<const Rgbe> scan_pixels);
 
 // Encodes `pic` in the standard orientation (or `orientation`) with the header
 // given. The header is written as given: callers add their command line and

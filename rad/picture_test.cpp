@@ -122,9 +122,9 @@ TEST(SharedPictures, RewritingLeavesEveryByteUnchanged) {
     ByteInput in(bytes, f.string());
     const PictureStart start = readPictureStart(in);
     const size_t data_start = bytes.size() - static_cast<size_t>(in.remainingHint());
-    const std::vector<Rgbe> scans = readScanlines(in, start.resolution);
+    const LargeBuffer<Rgbe> scans = readScanlines(in, start.resolution);
     const size_t data_end = bytes.size() - static_cast<size_t>(in.remainingHint());
-    std::vector<Rgbe> again = scans;
+    LargeBuffer<Rgbe> again = scans;
     for (auto& p : again) p = encodeRgbe(decodeRgbe(p));
     ASSERT_TRUE(again == scans) << "pixel bytes changed by decode+encode";
     // Radiance writes every line of 17..32767 pixels with new-style runs; the

@@ -46,7 +46,7 @@ std::vector<Case> loadCases() {
 struct Decoded {
   rad::Header header;
   rad::Resolution resolution;
-  std::vector<rad::Rgbe> pixels;
+  rad::LargeBuffer<rad::Rgbe> pixels;
 };
 
 Decoded decode(rad::ByteInput in) {
