@@ -4,9 +4,10 @@ file(GLOB RAD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB RAD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM RAD_SOURCES ${RAD_TESTS})
 
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(rad ${RAD_SOURCES})
 target_include_directories(rad PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rad PUBLIC PNG::PNG OpenEXR::OpenEXR)
+target_link_libraries(rad PUBLIC PNG::PNG OpenEXR::OpenEXR Eigen3::Eigen)
 
 add_executable(rad_test ${RAD_TESTS})
 target_link_libraries(rad_test PRIVATE rad GTest::gtest_main)
