@@ -25,6 +25,9 @@ struct Case {
   std::string name, input, options;
 };
 
+// Names the case in test listings instead of dumping its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name << ": pfilt " << c.options; }
+
 std::vector<Case> loadCases() {
   std::vector<Case> cases;
   std::ifstream in(kReferenceDir / "cases.txt");
