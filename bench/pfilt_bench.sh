@@ -3,8 +3,10 @@
 # Usage: bench/pfilt_bench.sh [our-pfilt] [radiance-pfilt] [repeats]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-ours=${1:-$here/build-pfilt/pfilt/pfilt}
-theirs=${2:-/work/radiance-bin/pfilt}
+ours=${1:-$here/build/pfilt/pfilt}
+# Radiance's pfilt: the second argument, else $RADIANCE_BIN/pfilt, else the one on PATH.
+theirs=${2:-${RADIANCE_BIN:+$RADIANCE_BIN/pfilt}}
+theirs=${theirs:-$(command -v pfilt || true)}
 repeats=${3:-5}
 input=${PFILT_BENCH_INPUT:-$here/../shared/reference/pfilt/in_cornell1536.hdr}
 
