@@ -1,3 +1,8 @@
 # Benchmarks: speed and memory targets are checked here, never in unit tests.
 add_executable(picture_io_bench picture_io_bench.cpp)
 target_link_libraries(picture_io_bench PRIVATE rad benchmark::benchmark)
+
+# Scene parser: parse time and peak memory on bench/make_big_scene.py's scene.
+add_executable(scene_parse_bench scene_parse_bench.cpp)
+target_link_libraries(scene_parse_bench PRIVATE parser benchmark::benchmark)
+target_compile_definitions(scene_parse_bench PRIVATE CAPICT_BENCH_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -11,7 +11,7 @@ if ! command -v clang++ >/dev/null 2>&1; then
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCAPICT_FUZZ=ON -DCAPICT_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz
+cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz scene_parser_fuzz
 corpus=build-fuzz/corpus/picture
 mkdir -p "$corpus"
 if [ -d ../shared/radiance-test/encodings ]; then
@@ -20,3 +20,17 @@ fi
 printf '#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 2\n\x80\x80\x80\x81\x80\x80\x80\x81\x01\x01\x01\x02' > "$corpus/tiny.hdr"
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/rad/fuzz/picture_reader_fuzz -max_total_time="$seconds" \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
+
+# The scene parser (shell commands and file reads refused inside the fuzzer),
+# seeded with the shared scenes when present and our own test scenes.
+corpus=build-fuzz/corpus/scene
+mkdir -p "$corpus"
+if [ -d ../shared/scenes ]; then
+  for f in ../shared/scenes/*/*.rad; do head -c 16384 "$f" > "$corpus/$(basename "$f")"; done
+else
+  echo "fuzz: ../shared/scenes absent; seeding the scene parser with tests/data only"
+fi
+for f in tests/data/scenes/*.rad tests/data/scenes/sub/*.rad; do cp -f "$f" "$corpus/" 2>/dev/null || true; done
+printf 'void plastic p 0 0 5 1 1 1 0 0\n!genbox p b 1 1 1 -r .1 | xform -a 2 -rz 45\np alias q p\n' > "$corpus/tiny.rad"
+ASAN_OPTIONS=detect_leaks=1 build-fuzz/parser/fuzz/scene_parser_fuzz -max_total_time="$seconds" -max_len=16384 \
+  -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12

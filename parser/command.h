@@ -1,0 +1,37 @@
+#pragma once
+// Inline commands ("!cmd" lines). Pipelines made only of xform and genbox
+// stages run in-process through our own implementations (each stage's output
+// is the next one's standard input); anything else runs through /bin/sh -c in
+// the context's directory, as Radiance's popen() does.
+#include <string>
+#include <vector>
+
+namespace parser {
+
+enum class CommandPolicy {
+  all,              // in-process xform/genbox, everything else through /bin/sh
+  no_shell,         // only in-process xform/genbox; any shell command is an error
+};
+
+struct CommandContext {
+  std::string cwd;                     // directory commands run in; "" = ours
+  CommandPolicy policy = CommandPolicy::all;
+  bool allow_file_reads = true;        // may in-process xform open files?
+  int depth = 0;                       // current command nesting
+  int max_depth = 16;                  // more nesting than this is an error
+  std::size_t max_output = std::size_t{1} << 31;  // bytes an in-process command may write
+};
+
+// Splits a command line into pipeline stages of words, shell-style (quotes,
+// backslashes), when it uses nothing but words, quotes and '|'. Returns an
+// empty vector when it needs a real shell (redirections, variables, ';', ...).
+std::vector<std::vector<std::string>> split_pipeline(const std::string& line);
+
+// Runs `line` (the text after '!') and returns its standard output. Throws
+// SceneError with a message naming no location (the caller adds the '!' line).
+std::string run_command(const std::string& line, const CommandContext& ctx);
+
+// Joins a directory and a relative path ("" directory = as is).
+std::string join_path(const std::string& dir, const std::string& path);
+
+}  // namespace parser

@@ -1,0 +1,88 @@
+#pragma once
+// Character input and the word rules of Radiance's scene reader: white-space
+// separated words with " or ' quoting anywhere in a word (fgetword),
+// escaped-newline command lines (fgetline), and the integer and real formats
+// that readfargs accepts (isint, isflt).
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace parser {
+
+// A buffered byte stream over a file, standard input or a string, counting lines.
+class Input {
+ public:
+  static constexpr int kEof = -1;
+
+  // Reads `text` (the Input keeps its own copy).
+  explicit Input(std::string text);
+  // Opens `path`; throws SceneError "path: cannot open file: reason" on failure.
+  static Input open_file(const std::string& path, const std::string& display_name);
+  // Standard input (not closed afterwards).
+  static Input standard_input();
+
+  Input(Input&&) noexcept = default;
+  Input& operator=(Input&&) noexcept = default;
+  ~Input();
+
+  int get() {
+    if (pos_ == end_ && !refill()) return kEof;
+    const int c = static_cast<unsigned char>(buf_[pos_++]);
+    if (c == '\n') ++line_;
+    return c;
+  }
+  // Puts back the character just read by get() (not kEof).
+  void unget() {
+    --pos_;
+    if (buf_[pos_] == '\n') --line_;
+  }
+  int line() const { return line_; }
+
+  // Fast path for read_word(): when the whole next word (unquoted) lies in
+  // the buffer, appends it to `word`, consumes it and returns true. Leaves
+  // the input just after any white space it skipped otherwise.
+  bool take_plain_word(std::string& word);
+
+ private:
+  Input() = default;
+  bool refill();
+
+  std::vector<char> buf_;
+  std::size_t pos_ = 0;
+  std::size_t end_ = 0;
+  std::FILE* file_ = nullptr;
+  bool own_file_ = false;
+  int line_ = 1;
+};
+
+// Skips white space; returns the next character without consuming it, or kEof.
+int peek_nonspace(Input& in);
+
+// Reads the next word into `word` (quotes removed). Returns false at end of
+// input with nothing read.
+bool read_word(Input& in, std::string& word);
+
+// Reads a line from the current position up to an unescaped newline (which is
+// consumed, not stored); a backslash-newline pair is kept, as fgetline does.
+void read_command_line(Input& in, std::string& line);
+
+// Reads the rest of the line including its newline (if any) into `text`.
+void read_rest_of_line(Input& in, std::string& text);
+
+// isint: optional sign, at least one digit, nothing else.
+bool is_integer_word(std::string_view s);
+// isflt: optional sign, digits with optional '.' and fraction (at least one
+// digit in all), optional e|E followed by an integer. No inf, nan or hex.
+bool is_real_word(std::string_view s);
+// Converts a word that passed is_real_word() (as atof would).
+double to_real(std::string_view s);
+// Converts a word that passed is_integer_word(); nullopt if out of range.
+std::optional<long long> to_integer(std::string_view s);
+
+// Writes a word so that read_word() gives it back (Radiance's fputword).
+void append_word(std::string& out, std::string_view word);
+
+}  // namespace parser

@@ -1,0 +1,224 @@
+#include "parser/scene.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "parser/error.h"
+#include "parser/reader.h"
+
+namespace parser {
+
+// Arguments and names live in large blocks that never move, so that objects
+// can hold spans into them and growing the scene never copies what is
+// already read (a 300,000-triangle scene stays well under 100 MB).
+template <class T>
+class Arena {
+ public:
+  std::span<T> allocate(std::size_t n) {
+    if (n > capacity_ - used_) {
+      const std::size_t size = n > kBlock ? n : kBlock;
+      blocks_.push_back(std::make_unique_for_overwrite<T[]>(size));
+      used_ = 0;
+      capacity_ = size;
+    }
+    T* p = blocks_.back().get() + used_;
+    used_ += n;
+    return {p, n};
+  }
+
+ private:
+  static constexpr std::size_t kBlock = std::size_t{1} << 16;
+  std::vector<std::unique_ptr<T[]>> blocks_;
+  std::size_t used_ = 0;
+  std::size_t capacity_ = 0;
+};
+
+struct Scene::Storage {
+  Arena<double> reals;
+  Arena<char> chars;
+  Arena<std::string_view> strings;
+
+  std::string_view save(std::string_view s) {
+    if (s.empty()) return {};
+    auto span = chars.allocate(s.size());
+    std::memcpy(span.data(), s.data(), s.size());
+    return {span.data(), s.size()};
+  }
+};
+
+Scene::Scene() : storage_(std::make_unique<Storage>()) {}
+Scene::Scene(Scene&&) noexcept = default;
+Scene& Scene::operator=(Scene&&) noexcept = default;
+Scene::~Scene() = default;
+
+std::string Scene::location(const Object& o) const { return sources_[o.source] + std::to_string(o.line); }
+
+std::int32_t Scene::find_modifier(std::string_view name) const {
+  const auto it = modifiers_.find(name);
+  return it == modifiers_.end() ? kVoid : it->second;
+}
+
+std::string_view Scene::modifier_name(std::int32_t index) const {
+  return index == kVoid ? std::string_view("void") : objects_[static_cast<std::size_t>(index)].name;
+}
+
+std::optional<std::string> Scene::first_unsupported(std::span<const Type> supported) const {
+  for (const Object& o : objects_) {
+    bool ok = false;
+    for (Type t : supported) ok |= t == o.type;
+    if (!ok) return "type '" + std::string(type_name(o.type)) + "' not supported yet: first used at " + location(o);
+  }
+  return std::nullopt;
+}
+
+// Reads statements into a Scene: runs commands, resolves modifiers.
+class SceneBuilder {
+ public:
+  SceneBuilder(Scene& scene, const ParseOptions& options) : scene_(scene), options_(options) {}
+
+  void read(Input& in, std::string where, int depth) {
+    const auto source = static_cast<std::uint32_t>(scene_.sources_.size());
+    scene_.sources_.push_back(where);
+    StatementReader reader(in, std::move(where));
+    for (;;) {
+      switch (reader.next()) {
+        case StatementReader::Kind::end:
+          return;
+        case StatementReader::Kind::comment:
+          break;
+        case StatementReader::Kind::command:
+          command(reader, depth);
+          break;
+        case StatementReader::Kind::object:
+          add(reader, source);
+          break;
+      }
+    }
+  }
+
+ private:
+  void command(const StatementReader& reader, int depth) {
+    const std::string& cmd = reader.command();
+    const std::string here = reader.location(reader.command_line());
+    CommandContext ctx = options_.commands;
+    ctx.depth = depth;
+    std::string text;
+    try {
+      text = run_command(cmd, ctx);
+    } catch (const SceneError& e) {
+      throw SceneError(here + ": !" + cmd + ": " + e.what());
+    }
+    Input in(std::move(text));
+    read(in, here + ": output of '!" + cmd + "', line ", depth + 1);
+  }
+
+  std::int32_t lookup(const StatementReader& reader, const std::string& name, const char* role) {
+    if (name == "void") return kVoid;
+    const std::int32_t m = scene_.find_modifier(name);
+    if (m == kVoid) reader.fail_object(std::string("undefined ") + role + " '" + name + "'");
+    return m;
+  }
+
+  const Object& at(std::int32_t i) const { return scene_.objects_[static_cast<std::size_t>(i)]; }
+
+  // Same type, same modifier, arguments within 1e-6 relative: Radiance then
+  // keeps the old entry in its name table (no visible difference).
+  bool same_definition(const Object& a, const Object& b) const {
+    if (a.type != b.type || a.modifier != b.modifier || a.strings.size() != b.strings.size() ||
+        a.reals.size() != b.reals.size())
+      return false;
+    for (std::size_t i = 0; i < a.strings.size(); ++i)
+      if (a.strings[i] != b.strings[i]) return false;
+    for (std::size_t i = 0; i < a.reals.size(); ++i)
+      if (std::abs(a.reals[i] - b.reals[i]) > 1e-6 * std::max(1.0, std::abs(b.reals[i]))) return false;
+    return true;
+  }
+
+  void add(const StatementReader& reader, std::uint32_t source) {
+    const RawObject& raw = reader.object();
+    Scene::Storage& store = *scene_.storage_;
+    Object o;
+    o.type = raw.type;
+    o.source = source;
+    o.line = static_cast<std::uint32_t>(raw.line);
+    if (raw.type == Type::alias) {
+      const bool inherit = raw.modifier == "inherit";
+      o.modifier = inherit ? kVoid : lookup(reader, raw.modifier, "modifier");
+      std::int32_t target = lookup(reader, raw.alias_target, "alias target");
+      // Skip pass-through aliases to reach what they stand for.
+      while (at(target).type == Type::alias && at(target).strings.empty() && at(target).modifier != kVoid)
+        target = at(target).modifier;
+      if (inherit || o.modifier == at(target).modifier) {
+        o.modifier = target;  // pure pass-through: shading o is shading target
+        o.material = at(target).material;
+      } else {
+        // Shades as a copy of the target with our modifier; the target is
+        // found again by name at render time, so keep the name.
+        auto s = store.strings.allocate(1);
+        s[0] = store.save(raw.alias_target);
+        o.strings = s;
+        o.material = is_material(at(target).type) ? target
+                     : o.modifier == kVoid       ? kVoid
+                                                 : at(o.modifier).material;
+      }
+    } else {
+      if (raw.modifier == "inherit") reader.fail_object("'inherit' is only allowed as the modifier of an alias");
+      o.modifier = lookup(reader, raw.modifier, "modifier");
+      if (raw.string_count > 0) {
+        auto s = store.strings.allocate(raw.string_count);
+        for (std::size_t i = 0; i < raw.string_count; ++i) s[i] = store.save(raw.strings[i]);
+        o.strings = s;
+      }
+      if (!raw.reals.empty()) {
+        auto r = store.reals.allocate(raw.reals.size());
+        std::memcpy(r.data(), raw.reals.data(), raw.reals.size() * sizeof(double));
+        o.reals = r;
+      }
+      const std::uint16_t flags = type_info(raw.type).flags;
+      if (flags & (kMaterial | kMixture))
+        o.material = static_cast<std::int32_t>(scene_.objects_.size());
+      else
+        o.material = o.modifier == kVoid ? kVoid : at(o.modifier).material;
+    }
+    o.name = store.save(raw.name);
+    const auto index = static_cast<std::int32_t>(scene_.objects_.size());
+    scene_.objects_.push_back(o);
+    if (is_modifier(o.type)) {
+      auto [it, inserted] = scene_.modifiers_.try_emplace(o.name, index);
+      if (!inserted && !same_definition(scene_.objects_.back(), at(it->second))) it->second = index;
+    }
+  }
+
+  Scene& scene_;
+  const ParseOptions& options_;
+};
+
+void Scene::read_text(std::string text, const std::string& where, const ParseOptions& options) {
+  Input in(std::move(text));
+  SceneBuilder(*this, options).read(in, where + ":", options.commands.depth);
+}
+
+void Scene::read_file(const std::string& path, const ParseOptions& options) {
+  SceneBuilder builder(*this, options);
+  if (path == "-") {
+    Input in = Input::standard_input();
+    builder.read(in, "standard input:", options.commands.depth);
+    return;
+  }
+  Input in = Input::open_file(join_path(options.commands.cwd, path), path);
+  builder.read(in, path + ":", options.commands.depth);
+}
+
+Scene parse_files(const std::vector<std::string>& paths, const ParseOptions& options) {
+  Scene scene;
+  for (const auto& p : paths) scene.read_file(p, options);
+  return scene;
+}
+
+Scene parse_text(std::string text, const std::string& where, const ParseOptions& options) {
+  Scene scene;
+  scene.read_text(std::move(text), where, options);
+  return scene;
+}
+
+}  // namespace parser

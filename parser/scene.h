@@ -1,0 +1,75 @@
+#pragma once
+// The scene model the engine reads: every object in reading order (the index
+// Radiance's octree would use), modifiers resolved when read, and each
+// surface linked to the material that shades it.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "parser/command.h"
+#include "parser/types.h"
+
+namespace parser {
+
+inline constexpr std::int32_t kVoid = -1;
+
+struct Object {
+  std::string_view name;
+  std::span<const std::string_view> strings;  // alias: {target} unless pass-through
+  std::span<const double> reals;
+  std::int32_t modifier = kVoid;  // index of the modifier object, or kVoid
+  // Surfaces and modifiers: the material that shades them (resolved through
+  // patterns, textures and aliases), or kVoid.
+  std::int32_t material = kVoid;
+  std::uint32_t source = 0;  // index into Scene::sources()
+  std::uint32_t line = 0;
+  Type type = Type::polygon;
+};
+
+struct ParseOptions {
+  CommandContext commands;  // policy, nesting limit, directory (files too)
+};
+
+class Scene {
+ public:
+  Scene();
+  Scene(Scene&&) noexcept;
+  Scene& operator=(Scene&&) noexcept;
+  ~Scene();
+
+  const std::vector<Object>& objects() const { return objects_; }
+  // "file:12" (or the command that produced it) for an object.
+  std::string location(const Object& o) const;
+  // The most recent definition of a modifier name, or kVoid.
+  std::int32_t find_modifier(std::string_view name) const;
+  // The name of a modifier reference ("void" for kVoid).
+  std::string_view modifier_name(std::int32_t index) const;
+
+  // Reads scene text (named `where` in messages, e.g. "scene.rad").
+  void read_text(std::string text, const std::string& where, const ParseOptions& options);
+  // Reads a file; "-" is standard input.
+  void read_file(const std::string& path, const ParseOptions& options);
+
+  // The first object whose type is not in `supported`, for the engine's
+  // "type 'brightfunc' not supported yet: first used at scene.rad:12".
+  std::optional<std::string> first_unsupported(std::span<const Type> supported) const;
+
+ private:
+  friend class SceneBuilder;
+  struct Storage;
+  std::vector<Object> objects_;
+  std::vector<std::string> sources_;  // location prefixes, a line number follows
+  std::unordered_map<std::string_view, std::int32_t> modifiers_;
+  std::unique_ptr<Storage> storage_;
+};
+
+// Parses the files in order ("-" = standard input).
+Scene parse_files(const std::vector<std::string>& paths, const ParseOptions& options = {});
+Scene parse_text(std::string text, const std::string& where = "input", const ParseOptions& options = {});
+
+}  // namespace parser
