@@ -37,6 +37,7 @@ set(CAPICT_SHARED_DIR "${CAPICT_SHARED_DIR}" CACHE PATH "The shared folder with 
 add_subdirectory(rad)
 add_subdirectory(parser)
 add_subdirectory(pfilt)
+add_subdirectory(pcompare)
 add_subdirectory(tests)
 if(CAPICT_BENCH)
   find_package(benchmark REQUIRED)
