@@ -36,6 +36,7 @@ set(CAPICT_SHARED_DIR "${CAPICT_SHARED_DIR}" CACHE PATH "The shared folder with 
 
 add_subdirectory(rad)
 add_subdirectory(parser)
+add_subdirectory(engine)
 add_subdirectory(pfilt)
 add_subdirectory(pcompare)
 add_subdirectory(tests)

@@ -6,3 +6,8 @@ target_link_libraries(picture_io_bench PRIVATE rad benchmark::benchmark)
 add_executable(scene_parse_bench scene_parse_bench.cpp)
 target_link_libraries(scene_parse_bench PRIVATE parser benchmark::benchmark)
 target_compile_definitions(scene_parse_bench PRIVATE CAPICT_BENCH_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# Engine geometry: BVH build time and rays/s on the shared scenes.
+add_executable(geometry_bench geometry_bench.cpp)
+target_link_libraries(geometry_bench PRIVATE engine benchmark::benchmark)
+target_compile_definitions(geometry_bench PRIVATE CAPICT_SHARED_DIR="${CAPICT_SHARED_DIR}")

@@ -1,0 +1,41 @@
+#pragma once
+// Classic adaptive sampling over a grid of cells (the paper's §2.1, apict):
+// trace the corners of squares `spacing` cells apart; where a square's corners
+// differ by more than the threshold, split it into four and recurse down to
+// single cells; elsewhere fill its cells by bilinear interpolation of the
+// corners. capict runs the same sampler once per component buffer.
+//
+// Deterministic whatever the thread count: the cell function must depend on
+// the cell alone, and squares are processed in four phases (by the parity of
+// their column and row) so that no two squares running at once share a cell,
+// and the order in which shared edges are settled is fixed.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "rad/color.h"
+#include "rad/large_buffer.h"
+
+namespace engine {
+
+// Radiance's bigdiff: true when some channel differs by more than `threshold`
+// relative to the other value (c0 - c1 > t c1 or c1 - c0 > t c0).
+bool bigDifference(const rad::Color& a, const rad::Color& b, double threshold);
+
+struct AdaptiveResult {
+  int width = 0, height = 0;
+  rad::LargeBuffer<rad::Color> value;  // row 0 at the top
+  // 1 where the cell was computed by the cell function, 0 where interpolated.
+  std::vector<std::uint8_t> sampled;
+  std::size_t sampleCount() const;
+};
+
+// The cell function: the value of cell (x, row_from_top). Called concurrently.
+using CellFunction = std::function<rad::Color(int x, int row)>;
+
+// Samples a width x height grid. spacing 1 computes every cell (the same
+// values as calling `cell` everywhere). threshold is rpict's -pt.
+AdaptiveResult adaptiveSample(int width, int height, int spacing, double threshold,
+                              const CellFunction& cell);
+
+}  // namespace engine

@@ -1,0 +1,90 @@
+#include "engine/adaptive_grid.h"
+
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <cmath>
+
+namespace engine {
+namespace {
+
+rad::Color grey(float v) { return rad::Color(v, v, v); }
+
+TEST(AdaptiveGrid, BigDifferenceIsRelativeToTheOtherValue) {
+  EXPECT_FALSE(bigDifference(grey(1.0f), grey(1.04f), 0.05));
+  EXPECT_TRUE(bigDifference(grey(1.0f), grey(1.06f), 0.05));
+  EXPECT_TRUE(bigDifference(grey(0.f), grey(1e-3f), 0.05));
+  EXPECT_TRUE(bigDifference(rad::Color(1, 1, 1), rad::Color(1, 2, 1), 0.05));
+}
+
+TEST(AdaptiveGrid, SpacingOneComputesEveryCell) {
+  std::atomic<int> calls{0};
+  const CellFunction f = [&](int x, int y) {
+    ++calls;
+    return grey(static_cast<float>(x * 100 + y));
+  };
+  const AdaptiveResult r = adaptiveSample(17, 9, 1, 0.05, f);
+  EXPECT_EQ(calls.load(), 17 * 9);
+  EXPECT_EQ(r.sampleCount(), 17u * 9u);
+  for (int y = 0; y < 9; ++y)
+    for (int x = 0; x < 17; ++x) EXPECT_EQ(r.value[y * 17 + x][0], static_cast<float>(x * 100 + y));
+}
+
+TEST(AdaptiveGrid, SmoothPicturesAreInterpolatedFromCorners) {
+  std::atomic<int> calls{0};
+  // A linear ramp with small relative steps between corners: exact under
+  // bilinear interpolation, and never above the threshold.
+  const CellFunction f = [&](int x, int y) {
+    ++calls;
+    return grey(1000.f + x + 0.5f * y);
+  };
+  const AdaptiveResult r = adaptiveSample(33, 17, 4, 0.05, f);
+  EXPECT_EQ(calls.load(), 9 * 5);  // corners only: x = 0,4..32; y = 0,4,..,16
+  for (int y = 0; y < 17; ++y)
+    for (int x = 0; x < 33; ++x) EXPECT_NEAR(r.value[y * 33 + x][1], 1000.f + x + 0.5f * y, 1e-3);
+}
+
+TEST(AdaptiveGrid, EdgesAreSampledWhereTheyAre) {
+  // A vertical step at x = 21: squares straddling it subdivide to single cells.
+  const CellFunction f = [](int x, int) { return grey(x < 21 ? 1.f : 5.f); };
+  const AdaptiveResult r = adaptiveSample(64, 32, 8, 0.05, f);
+  for (int y = 0; y < 32; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      // The picture comes out exactly: sampled near the step, flat elsewhere.
+      ASSERT_NEAR(r.value[y * 64 + x][0], x < 21 ? 1.f : 5.f, 1e-5) << x << "," << y;
+    }
+    EXPECT_TRUE(r.sampled[y * 64 + 20] && r.sampled[y * 64 + 21]) << y;
+  }
+  EXPECT_LT(r.sampleCount(), 64u * 32u / 3);
+}
+
+TEST(AdaptiveGrid, SameResultWhateverTheThreadCount) {
+  const CellFunction f = [](int x, int y) {
+    const float v = std::sin(x * 0.37f) * std::cos(y * 0.21f);
+    return grey(1.5f + v + (x * 7 + y * 3) % 5 * 0.05f);
+  };
+  auto run = [&](int threads) {
+    tbb::task_arena arena(threads);
+    AdaptiveResult r;
+    arena.execute([&] { r = adaptiveSample(101, 67, 6, 0.05, f); });
+    return r;
+  };
+  const AdaptiveResult one = run(1), two = run(2), four = run(4);
+  EXPECT_TRUE(one.value == two.value);
+  EXPECT_TRUE(one.value == four.value);
+  EXPECT_EQ(one.sampled, two.sampled);
+}
+
+TEST(AdaptiveGrid, TinyAndThinGrids) {
+  const CellFunction f = [](int x, int y) { return grey(static_cast<float>(1 + x + y)); };
+  for (auto [w, h] : {std::pair{1, 1}, {1, 7}, {9, 1}, {2, 2}, {5, 3}}) {
+    const AdaptiveResult r = adaptiveSample(w, h, 4, 0.01, f);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        EXPECT_NEAR(r.value[y * w + x][0], 1 + x + y, 1e-4) << w << "x" << h << " " << x << "," << y;
+  }
+}
+
+}  // namespace
+}  // namespace engine

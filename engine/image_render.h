@@ -1,0 +1,39 @@
+#pragma once
+// Turning grid cells into primary rays, and tpict's stratified supersampling:
+// one jittered sample per cell, computed in parallel, identical whatever the
+// thread count (each cell's random stream depends on the cell alone).
+#include <cstdint>
+#include <optional>
+
+#include "engine/ray.h"
+#include "engine/sampler.h"
+#include "engine/tracer.h"
+#include "rad/color.h"
+#include "rad/view.h"
+
+namespace engine {
+
+struct ImageSetup {
+  rad::ViewFrame frame;
+  int xres = 0, yres = 0;       // grid cells (pixels for tpict)
+  double jitter = 0.67;         // -pj
+  std::uint64_t seed = 0;
+};
+
+// The sampler for cell (x, row), row 0 at the top: its stream is fixed by the
+// seed and the cell index only.
+inline Sampler cellSampler(const ImageSetup& s, int x, int row, std::uint32_t sample = 0) {
+  return Sampler(s.seed, static_cast<std::uint64_t>(row) * static_cast<std::uint64_t>(s.xres) + x, sample);
+}
+
+// rpict's sample position for cell (x, y), y = 0 at the bottom: ((x + j)/X, (y + j)/Y)
+// with j = 0.5 + pj (0.5 - rand) drawn per coordinate. No ray when the
+// position lies outside a fisheye view's circle.
+std::optional<Ray> cellRay(const ImageSetup& s, int x, int row_from_top, Sampler& sampler);
+
+// Radiance of one jittered sample in each cell of rows [row_begin, row_end),
+// written row-major into `out` (xres values per row).
+void renderStratifiedRows(const Tracer& tracer, const ImageSetup& s, int row_begin, int row_end,
+                          rad::Color* out);
+
+}  // namespace engine

@@ -1,0 +1,46 @@
+#pragma once
+// The command line shared by the drop-in renderers (tpict, apict, capict):
+// rpict's options in rpict's syntax and -defaults layout, parsed with the
+// table-driven rad::OptionParser into immutable option structs.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/render_options.h"
+#include "rad/options.h"
+#include "rad/view.h"
+
+namespace engine {
+
+struct PictureOptions {
+  int x_max_pixels = 512;          // -x
+  int y_max_pixels = 512;          // -y
+  double pixel_aspect = 1.0;       // -pa (0: keep -x and -y, derive the aspect)
+  double pixel_jitter = 0.67;      // -pj: fraction of a pixel (or grid cell)
+  int sample_spacing = 4;          // -ps: grid cells between traced corners (apict, capict)
+  double sample_threshold = 0.05;  // -pt: relative difference that forces sampling
+  bool output_xyz = false;         // -pXYZ instead of -pRGB
+  int report_interval_s = 0;       // -t: seconds between progress reports (0: none)
+  int threads = 0;                 // -n: worker threads (0: all cores)
+  bool warnings = true;            // -w
+};
+
+struct RenderCommand {
+  rad::ParsedCommandLine::Request request = rad::ParsedCommandLine::Request::kRun;
+  std::string defaults_text;        // for -defaults
+  rad::View view;
+  PictureOptions picture;
+  RenderOptions render;
+  std::vector<std::string> header_words;  // argv[0] and the options, for the header
+  std::vector<std::string> scene_files;   // operands: .rad files, "-" for stdin
+};
+
+// Lets a program add its own options to the shared table before parsing.
+using ExtraOptions = std::function<void(rad::OptionParser&)>;
+
+// Parses argv (argv[0] first). Throws rad::FormatError ("command line error at
+// '-xyz'", or "option -pd not supported yet") and rad::IoError (@file).
+RenderCommand parseRenderCommand(const std::vector<std::string>& argv,
+                                 const ExtraOptions& extra = {});
+
+}  // namespace engine
