@@ -34,10 +34,10 @@ struct RayState {
 // radiance of a primary ray is the sum of these at its first hit; emission
 // and light seen through mirrors/glass are folded into the non-breakable ones.
 enum class ComponentId : std::uint8_t {
-  direct,                 // light sources (incl. virtual ones), emission, -av ambient when -ab 0
+  direct,                 // light sources (incl. virtual ones) and emission
   mirror,                 // mirror reflection (non-breakable)
   glass_transmission,     // non-breakable
-  indirect_diffuse,       // breakable: ambient reflected and transmitted
+  indirect_diffuse,       // breakable: ambient reflected and transmitted (the -av term at -ab 0)
   indirect_specular,      // breakable: pure specular reflection/transmission rays
   indirect_glossy,        // breakable: rough specular rays
   glass_reflection,       // breakable

@@ -1,0 +1,34 @@
+// apict: classic adaptive sampling over the -x -y grid (the paper's §2.1):
+// trace the corners of squares -ps cells apart, subdivide where corners differ
+// by more than -pt, interpolate elsewhere. With -ps 1 every cell is traced and
+// the picture equals tpict's for the same seed.
+// Usage: apict [rpict options] scene.rad ... > picture.hdr
+#include <cstring>
+
+#include "engine/adaptive_grid.h"
+#include "engine/image_render.h"
+#include "engine/render_session.h"
+
+int main(int argc, char** argv) {
+  return engine::runRenderer(argc, argv, [](const std::vector<std::string>& args) {
+    engine::RenderSession session(args);
+    if (session.answerInfoRequest()) return 0;
+    session.prepare();
+    const engine::ImageSetup& image = session.image();
+    const engine::Tracer& tracer = session.tracer();
+    // The whole grid is sampled first (squares need their neighbours), then
+    // streamed out.
+    const engine::AdaptiveResult grid = engine::adaptiveSample(
+        image.xres, image.yres, session.command().picture.sample_spacing,
+        session.command().picture.sample_threshold, [&](int x, int row) {
+          engine::Sampler sampler = engine::cellSampler(image, x, row);
+          auto ray = engine::cellRay(image, x, row, sampler);
+          return ray ? tracer.trace(*ray, engine::RayState{}, sampler).radiance : rad::Color{};
+        });
+    session.writePicture([&](int begin, int end, rad::Color* out) {
+      std::memcpy(out, grid.value.data() + static_cast<size_t>(begin) * image.xres,
+                  sizeof(rad::Color) * static_cast<size_t>(end - begin) * image.xres);
+    });
+    return 0;
+  });
+}

@@ -1,0 +1,18 @@
+// tpict: stratified supersampling, the paper's baseline renderer. One jittered
+// sample per grid cell at the -x -y given (reduce afterwards, e.g. with
+// pfilt -x /3 -y /3 -r .6); rpict's options, header and output.
+// Usage: tpict [rpict options] scene.rad ... > picture.hdr
+#include "engine/image_render.h"
+#include "engine/render_session.h"
+
+int main(int argc, char** argv) {
+  return engine::runRenderer(argc, argv, [](const std::vector<std::string>& args) {
+    engine::RenderSession session(args);
+    if (session.answerInfoRequest()) return 0;
+    session.prepare();
+    session.writePicture([&](int begin, int end, rad::Color* out) {
+      engine::renderStratifiedRows(session.tracer(), session.image(), begin, end, out);
+    });
+    return 0;
+  });
+}

@@ -1,0 +1,40 @@
+// Tracer: the ray calculation (RayEngine, shade.cpp) on the scene's Embree
+// geometry (SceneGeometry, geometry.cpp).
+#include "engine/tracer.h"
+
+#include "engine/geometry.h"
+#include "engine/shade.h"
+
+namespace engine {
+
+struct Tracer::Impl {
+  SceneGeometry geometry;
+  RayEngine engine;
+
+  static std::optional<SurfaceHit> intersect(const void* context, const Ray& ray) {
+    return static_cast<const SceneGeometry*>(context)->intersect(ray);
+  }
+
+  Impl(const parser::Scene& scene, const RenderOptions& options)
+      : geometry(SceneGeometry::build(scene)),
+        engine(scene, options, Intersector{&geometry, &Impl::intersect}, geometry.size()) {}
+};
+
+Tracer::Tracer(const parser::Scene& scene, const RenderOptions& options)
+    : impl_(std::make_unique<Impl>(scene, options)) {}
+Tracer::Tracer(Tracer&&) noexcept = default;
+Tracer::~Tracer() = default;
+
+TraceResult Tracer::trace(const Ray& ray, const RayState& state, Sampler& sampler) const {
+  return impl_->engine.trace(ray, state, sampler);
+}
+
+Components Tracer::traceComponents(const Ray& ray, Sampler& sampler) const {
+  return impl_->engine.traceComponents(ray, sampler);
+}
+
+std::uint64_t Tracer::rayCount() const { return impl_->engine.rayCount(); }
+
+double Tracer::sceneSize() const { return impl_->engine.sceneSize(); }
+
+}  // namespace engine

@@ -1,0 +1,111 @@
+#!/bin/bash
+# End-to-end tests of tpict and apict: tpict_cli_test.sh CASE RENDER_BIN_DIR GETINFO_PATH
+# Each case runs in a fresh temporary directory with a small scene of its own.
+# Exit 0 = pass, anything else = fail.
+set -u
+CASE=$1 TPICT=$2/tpict APICT=$2/apict GETINFO=$3
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/capict_tpict.XXXXXX")
+trap 'rm -rf "$WORK"' EXIT
+cd "$WORK" || exit 2
+FAILS=0
+fail() { echo "FAIL: $*"; FAILS=$((FAILS + 1)); }
+
+# A box room lit by a light panel, a plastic sphere and a metal block.
+cat > room.rad <<'SCENE'
+void plastic wall 0 0 5 .6 .6 .6 0 0
+void plastic red 0 0 5 .7 .1 .1 .02 .05
+void metal steel 0 0 5 .8 .8 .8 .9 .1
+void light panel 0 0 3 20 20 20
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+red sphere ball 0 0 4 1.3 2 .6 .5
+steel polygon plate 0 0 12 2.5 1.5 .01  3.5 1.5 .01  3.5 2.5 .01  2.5 2.5 .01
+SCENE
+VIEW="-vp 2 .2 1.5 -vd 0 1 -.1 -vh 70 -vv 55"
+
+expect_fail_with() {  # expect_fail_with TEXT CMD...: non-zero exit, TEXT in stderr, empty stdout
+  local text=$1; shift
+  "$@" > out 2> err && fail "'$*' succeeded"
+  grep -qF -- "$text" err || fail "'$*': stderr '$(cat err)' lacks '$text'"
+  [ ! -s out ] || fail "'$*' wrote $(stat -c %s out) bytes to stdout"
+}
+
+case $CASE in
+render)
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 64 -y 48 room.rad > a.hdr 2> err || fail "tpict failed: $(cat err)"
+  [ "$("$GETINFO" -d < a.hdr | tr -s " ")" = "-Y 48 +X 64" ] || fail "resolution $("$GETINFO" -d < a.hdr)"
+  "$GETINFO" < a.hdr > h
+  grep -q '^tpict -vp 2 .2 1.5 -vd 0 1 -.1 -vh 70 -vv 55 -x 64 -y 48$' h || fail "command line: $(cat h)"
+  grep -q '^VIEW= -vtv -vp 2 0.2 1.5 -vd 0 1 -0.1 ' h || fail "VIEW line: $(grep VIEW h)"
+  grep -q '^SOFTWARE= capict' h || fail "SOFTWARE line"
+  grep -q '^FORMAT=32-bit_rle_rgbe$' h || fail "FORMAT line"
+  grep -q '^PRIMARIES=' h || fail "PRIMARIES line"
+  # The picture is not black: the lit room shows.
+  [ "$(wc -c < a.hdr)" -gt 5000 ] || fail "picture suspiciously small (black?)"
+  ;;
+threads)
+  # The same picture whatever the thread count (pixel bytes after the header).
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 80 -y 60 -n 1 room.rad | "$GETINFO" - > one || fail "-n 1"
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 80 -y 60 -n 2 room.rad | "$GETINFO" - > two || fail "-n 2"
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 80 -y 60 -n 3 room.rad | "$GETINFO" - > three || fail "-n 3"
+  cmp -s one two || fail "-n 1 and -n 2 differ"
+  cmp -s one three || fail "-n 1 and -n 3 differ"
+  # -u+ draws other random numbers: the jittered picture changes.
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 80 -y 60 -u+ room.rad | "$GETINFO" - > other || fail "-u+"
+  cmp -s one other && fail "-u+ gave the same picture as -u-"
+  ;;
+defaults)
+  "$TPICT" -defaults > d || fail "-defaults failed"
+  grep -qP '^-vtv\t\t\t\t# view type perspective$' d || fail "-vtv line"
+  grep -qP '^-x  512      \t\t\t# x resolution$' d || fail "-x line"
+  grep -qP '^-ab 0        \t\t\t# ambient bounces$' d || fail "-ab line"
+  grep -qP '^-lw 1.00e-04\t\t\t# limit weight$' d || fail "-lw line"
+  "$TPICT" -ab 2 -vh 30 -defaults > d2 || fail "-defaults after options"
+  grep -qP '^-ab 2 ' d2 || fail "-defaults does not show -ab 2"
+  grep -qP '^-vh 30.000000\t' d2 || fail "-defaults does not show -vh 30"
+  ;;
+errors)
+  expect_fail_with "command line error at '-qq'" "$TPICT" -qq room.rad
+  expect_fail_with "command line error at '-x'" "$TPICT" -x abc room.rad
+  expect_fail_with "command line error at '-bvx'" "$TPICT" -bvx room.rad
+  expect_fail_with "option -pd not supported yet" "$TPICT" -pd .1 room.rad
+  expect_fail_with "no scene files" "$TPICT" -vp 0 0 0
+  expect_fail_with "missing.rad" "$TPICT" missing.rad
+  printf 'void plastic p 0 0 4 1 1 1 0\n' > bad.rad
+  expect_fail_with "bad.rad:1: plastic 'p': expected 5 real arguments, got 4" "$TPICT" bad.rad
+  printf 'void brightfunc b 2 x x.cal 0 0\nb plastic p 0 0 5 1 1 1 0 0\np sphere s 0 0 4 0 0 0 1\n' > unsup.rad
+  expect_fail_with "not supported yet" "$TPICT" unsup.rad
+  expect_fail_with "illegal horizontal view size" "$TPICT" -vh 200 room.rad
+  ;;
+apict)
+  # apict -ps 1 traces every cell: the same picture as tpict for the same seed.
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 90 -y 70 room.rad | "$GETINFO" - > t || fail "tpict"
+  # shellcheck disable=SC2086
+  "$APICT" $VIEW -x 90 -y 70 -ps 1 room.rad | "$GETINFO" - > a1 || fail "apict -ps 1"
+  cmp -s t a1 || fail "apict -ps 1 differs from tpict"
+  # With wider spacing it interpolates: not the same bytes, same resolution.
+  # shellcheck disable=SC2086
+  "$APICT" $VIEW -x 90 -y 70 -ps 6 -pt .1 room.rad > a6.hdr || fail "apict -ps 6"
+  # 90x70 fitted to the view aspect (-vv 55 over -vh 70), as rpict fits it.
+  [ "$("$GETINFO" -d < a6.hdr | tr -s " ")" = "-Y 67 +X 90" ] || fail "apict resolution"
+  "$GETINFO" - < a6.hdr > a6
+  cmp -s t a6 && fail "apict -ps 6 traced every cell"
+  # Deterministic whatever the thread count.
+  # shellcheck disable=SC2086
+  "$APICT" $VIEW -x 90 -y 70 -ps 6 -pt .1 -n 1 room.rad | "$GETINFO" - > b1
+  # shellcheck disable=SC2086
+  "$APICT" $VIEW -x 90 -y 70 -ps 6 -pt .1 -n 2 room.rad | "$GETINFO" - > b2
+  cmp -s b1 b2 || fail "apict -n 1 and -n 2 differ"
+  ;;
+*)
+  echo "unknown case $CASE"
+  exit 2
+  ;;
+esac
+[ "$FAILS" -eq 0 ]
