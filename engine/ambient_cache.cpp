@@ -1,0 +1,238 @@
+#include "engine/ambient_cache.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace engine {
+
+namespace {
+
+// The direction code's layout (Radiance's dircode.c): bits 0-2 negate x, y,
+// z; bit 3 says whether the first 13-bit field (at bit 5) holds x (else y);
+// bit 4 whether the second (at bit 18) holds z (else the larger of x, y);
+// the component left out is recovered from the unit length.
+constexpr double kDirScale = 11584.5;  // ((1 << 13) - 0.5) * sqrt(2)
+constexpr std::int32_t kNegX = 1, kNegY = 2, kNegZ = 4, kFirstIsX = 8, kSecondIsZ = 16;
+constexpr int kFirstShift = 5, kSecondShift = 18;
+constexpr std::int32_t kFieldMask = 0x1fff;
+
+}  // namespace
+
+std::int32_t encodeDirection(const Vec3& d) {
+  std::int32_t code = 0;
+  int q[3];
+  for (int i = 0; i < 3; ++i) {
+    q[i] = static_cast<int>(std::abs(d[i]) * kDirScale + 0.5);
+    if (d[i] < 0.0) code |= kNegX << i;
+  }
+  if (!(q[0] | q[1] | q[2])) return 0;
+  int larger_xy;
+  if (q[0] <= q[1]) {
+    code |= kFirstIsX | (q[0] << kFirstShift);
+    larger_xy = q[1];
+  } else {
+    code |= q[1] << kFirstShift;
+    larger_xy = q[0];
+  }
+  if (q[2] <= larger_xy)
+    code |= kSecondIsZ | (q[2] << kSecondShift);
+  else
+    code |= larger_xy << kSecondShift;
+  return code ? code : kFirstIsX;  // 0 is reserved for "no direction"
+}
+
+Vec3 decodeDirection(std::int32_t code) {
+  if (!code) return Vec3::Zero();
+  const double d1 = ((code >> kFirstShift) & kFieldMask) / kDirScale;
+  const double d2 = ((code >> kSecondShift) & kFieldMask) / kDirScale;
+  const double rest = std::sqrt(std::max(0.0, 1.0 - d1 * d1 - d2 * d2));
+  Vec3 v;
+  const bool first_x = code & kFirstIsX, second_z = code & kSecondIsZ;
+  // first field: x or y; second: z or the other of x/y; rest fills the gap.
+  const int first = first_x ? 0 : 1;
+  const int second = second_z ? 2 : 1 - first;
+  const int gap = 3 - first - second;
+  v[first] = d1;
+  v[second] = d2;
+  v[gap] = rest;
+  if (code & kNegX) v.x() = -v.x();
+  if (code & kNegY) v.y() = -v.y();
+  if (code & kNegZ) v.z() = -v.z();
+  return v;
+}
+
+void AmbientRecord::setAxes(const Vec3& unit_normal, const Vec3& unit_u) {
+  normal_code = encodeDirection(unit_normal);
+  u_code = encodeDirection(unit_u);
+  finishAxes();
+}
+
+void AmbientRecord::finishAxes() {
+  const Vec3 n = decodeDirection(normal_code), u = decodeDirection(u_code);
+  normal = n.cast<float>();
+  u_axis = u.cast<float>();
+  // As Radiance: v = n × u from the decoded axes (not re-orthogonalised).
+  v_axis = n.cross(u).cast<float>();
+}
+
+bool extrapolateAmbient(const AmbientRecord& rec, const Vec3& p_world, const Vec3& n_world, rad::Color& out) {
+  constexpr double kMinFactor = 0.05, kMaxFactor = 20.0;
+  const Vec3 u = rec.u_axis.cast<double>(), v = rec.v_axis.cast<double>(), n = rec.normal.cast<double>();
+  double factor = 1.0;
+  factor += (p_world - rec.position()).dot(rec.position_gradient[0] * u + rec.position_gradient[1] * v);
+  factor += n.cross(n_world).dot(rec.direction_gradient[0] * u + rec.direction_gradient[1] * v);
+  const bool usable = factor > kMinFactor;
+  factor = std::clamp(factor, kMinFactor, kMaxFactor);
+  out = rec.value * static_cast<float>(factor);
+  return usable;
+}
+
+struct AmbientCache::Entry {
+  AmbientRecord record;
+  const Entry* next = nullptr;
+};
+
+struct AmbientCache::Node {
+  std::atomic<Node*> kids{nullptr};           // a block of 8, published once
+  std::atomic<const Entry*> head{nullptr};    // push-front list of immutable entries
+};
+
+struct LookupContext {
+  Vec3 p, side_normal, shading_normal;
+  int depth;
+  double weight;
+  double max_angle;
+  double accuracy;
+  double min_radius;
+};
+
+AmbientCache::AmbientCache(const Vec3& cube_min_world, double cube_size_world, double accuracy,
+                           double min_radius_world)
+    : cube_min_world_(cube_min_world),
+      cube_size_world_(cube_size_world),
+      accuracy_(accuracy),
+      min_radius_world_(min_radius_world),
+      root_(new Node) {}
+
+AmbientCache::~AmbientCache() {
+  // No other thread may use the cache now: a plain recursive teardown.
+  struct Free {
+    static void node(Node& n) {
+      for (const Entry* e = n.head.load(std::memory_order_relaxed); e;) {
+        const Entry* next = e->next;
+        delete e;
+        e = next;
+      }
+      if (Node* kids = n.kids.load(std::memory_order_relaxed)) {
+        for (int i = 0; i < 8; ++i) node(kids[i]);
+        delete[] kids;
+      }
+    }
+  };
+  Free::node(*root_);
+  delete root_;
+}
+
+void AmbientCache::insert(const AmbientRecord& record) {
+  auto* entry = new Entry{record, nullptr};
+  // Descend while a child cube still holds the record's whole reuse region
+  // (Radiance's avinsert: node size/2 > r1 × aa), creating nodes as needed.
+  Node* node = root_;
+  Vec3 corner = cube_min_world_;
+  double size = cube_size_world_;
+  const Vec3 pos = record.position();
+  while (size * 0.5 > record.radius_world[1] * accuracy_) {
+    Node* kids = node->kids.load(std::memory_order_acquire);
+    if (!kids) {
+      Node* fresh = new Node[8];
+      if (node->kids.compare_exchange_strong(kids, fresh, std::memory_order_acq_rel, std::memory_order_acquire)) {
+        kids = fresh;
+        node_blocks_.fetch_add(1, std::memory_order_relaxed);
+      } else {
+        delete[] fresh;  // another thread won; `kids` now holds its block
+      }
+    }
+    size *= 0.5;
+    int branch = 0;
+    for (int i = 0; i < 3; ++i)
+      if (pos[i] > corner[i] + size) {
+        corner[i] += size;
+        branch |= 1 << i;
+      }
+    node = &kids[branch];
+  }
+  const Entry* head = node->head.load(std::memory_order_relaxed);
+  do {
+    entry->next = head;
+  } while (!node->head.compare_exchange_weak(head, entry, std::memory_order_release, std::memory_order_relaxed));
+  records_.fetch_add(1, std::memory_order_relaxed);
+}
+
+double AmbientCache::interpolate(const Vec3& p_world, const Vec3& side_normal, const Vec3& shading_normal,
+                                 int ambient_depth, double ray_weight, rad::Color& sum) const {
+  // Angle limit: 10 degrees plus -aa radians, widened towards 90 degrees for
+  // light rays, whose errors matter less (sumambient's weight^0.13 rule).
+  double max_angle = 10.0 * std::numbers::pi / 180.0 + accuracy_;
+  if (ray_weight < 0.6) max_angle = (max_angle - std::numbers::pi / 2) * std::pow(ray_weight, 0.13) + std::numbers::pi / 2;
+  const LookupContext ctx{p_world,  side_normal, shading_normal,    ambient_depth,
+                          ray_weight, max_angle, accuracy_, min_radius_world_};
+  return sumNode(*root_, cube_min_world_, cube_size_world_, ctx, sum);
+}
+
+double AmbientCache::sumNode(const Node& node, const Vec3& corner, double size, const LookupContext& ctx,
+                             rad::Color& sum) const {
+  double wsum = 0.0;
+  if (const Node* kids = node.kids.load(std::memory_order_acquire)) {
+    // Children first, each searched when P lies in its cube grown by one
+    // child size on every side (records reach at most half a node beyond).
+    const double half = size * 0.5;
+    for (int i = 0; i < 8; ++i) {
+      Vec3 child = corner;
+      bool inside = true;
+      for (int a = 0; a < 3 && inside; ++a) {
+        if (i & (1 << a)) child[a] += half;
+        inside = ctx.p[a] >= child[a] - half && ctx.p[a] <= child[a] + 2.0 * half;
+      }
+      if (inside) wsum += sumNode(kids[i], child, half, ctx, sum);
+    }
+    // Finer records suffice: skip this node's coarse ones (as Radiance).
+    if (wsum >= 0.05 && half * ctx.accuracy > ctx.min_radius) return wsum;
+  }
+  const double aa2 = ctx.accuracy * ctx.accuracy, max_angle2 = ctx.max_angle * ctx.max_angle;
+  for (const Entry* e = node.head.load(std::memory_order_acquire); e; e = e->next) {
+    const AmbientRecord& r = e->record;
+    // Level rule: records from shallower calculations always, from the same
+    // depth only if computed for a ray at least about as important.
+    if (r.level > ctx.depth || (r.level == ctx.depth && r.weight < 0.9 * ctx.weight)) continue;
+    const Vec3 n = r.normal.cast<double>();
+    const double cos_n = ctx.side_normal.dot(n);
+    if (cos_n <= 0.0) continue;
+    const double delta_r2 = std::max(0.0, 2.0 - 2.0 * cos_n);  // ≈ angle², radians² (cos_n may round above 1)
+    if (delta_r2 >= max_angle2) continue;
+    const Vec3 offset = ctx.p - r.position();
+    const double above = offset.dot(n);
+    if (above < -ctx.min_radius * ctx.accuracy) continue;  // P behind the record's tangent plane
+    double t = above / r.radius_world[0];
+    double delta_t2 = t * t;
+    if (delta_t2 >= aa2) continue;
+    t = offset.dot(r.u_axis.cast<double>()) / r.radius_world[0];
+    delta_t2 += t * t;
+    t = offset.dot(r.v_axis.cast<double>()) / r.radius_world[1];
+    delta_t2 += t * t;
+    if (delta_t2 >= aa2) continue;
+    rad::Color value;
+    if (!extrapolateAmbient(r, ctx.p, ctx.shading_normal, value)) continue;
+    const double w = (1.0 - std::sqrt(delta_r2) / ctx.max_angle) * (1.0 - std::sqrt(delta_t2) / ctx.accuracy);
+    sum += value * static_cast<float>(w);
+    wsum += w;
+  }
+  return wsum;
+}
+
+std::size_t AmbientCache::memoryBytes() const {
+  return sizeof(*this) + sizeof(Node) * (1 + 8 * node_blocks_.load(std::memory_order_relaxed)) +
+         sizeof(Entry) * records_.load(std::memory_order_relaxed);
+}
+
+}  // namespace engine

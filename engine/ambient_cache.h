@@ -1,0 +1,90 @@
+#pragma once
+// The irradiance cache: immutable ambient records in an octree over the
+// scene cube, as Radiance's ambient.c keeps them, but shared by threads
+// without locks. Nodes and records are only ever added, each published by
+// one compare-and-swap, so a lookup is a plain walk with acquire loads.
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "engine/vec.h"
+#include "rad/color.h"
+
+namespace engine {
+
+// Radiance's 4-byte direction code (dircode.c): two quantised components and
+// sign/permutation bits; 0 means "no direction". Accuracy ~0.002 degrees.
+std::int32_t encodeDirection(const Vec3& unit_dir);
+Vec3 decodeDirection(std::int32_t code);
+
+// One cached ambient value (Radiance's AMBVAL). Stored fields mirror the -af
+// record, so that a record survives a file round trip (value apart, which
+// the file keeps as RGBE); the decoded axes are kept for fast lookups.
+struct AmbientRecord {
+  std::array<float, 3> position_world{};
+  std::int32_t normal_code = 0;  // unit normal on the sampled side
+  std::int32_t u_code = 0;       // first tangent axis (radius[0]'s direction)
+  int level = 0;                 // ambient depth it was computed at
+  float weight = 1.f;            // W = 0.5^level (or 1.25 × a light ray's weight)
+  std::array<float, 2> radius_world{};          // r0 <= r1, along u and v
+  std::array<float, 2> position_gradient{};     // relative, per world unit along u, v
+  std::array<float, 2> direction_gradient{};    // relative, per radian about v, u
+  std::uint32_t corral = 0;      // light-leak direction flags (kept, not used yet)
+  rad::Color value;              // irradiance / π, W/sr/m^2
+
+  // Decoded from the codes by finishAxes().
+  Eigen::Vector3f normal = Eigen::Vector3f::Zero(), u_axis = Eigen::Vector3f::Zero(),
+                  v_axis = Eigen::Vector3f::Zero();
+
+  // Sets the codes from unit vectors and the decoded axes from the codes, so
+  // that in-memory records use exactly what a file would give back.
+  void setAxes(const Vec3& unit_normal, const Vec3& unit_u);
+  void finishAxes();
+  Vec3 position() const { return {position_world[0], position_world[1], position_world[2]}; }
+};
+
+// Radiance's extambient(): the record's value moved to point p with unit
+// normal n by the two gradients; the factor is clamped to [0.05, 20]. Returns
+// false when clamped at the bottom (the record is then not to be used).
+bool extrapolateAmbient(const AmbientRecord& record, const Vec3& p_world, const Vec3& n_world, rad::Color& out);
+
+class AmbientCache {
+ public:
+  // `accuracy` (-aa > 0) and `min_radius_world` shape the tree and the tests.
+  AmbientCache(const Vec3& cube_min_world, double cube_size_world, double accuracy, double min_radius_world);
+  ~AmbientCache();
+  AmbientCache(const AmbientCache&) = delete;
+  AmbientCache& operator=(const AmbientCache&) = delete;
+
+  // Publishes a copy of `record` (radius_world[0] must be > 0). Thread-safe.
+  void insert(const AmbientRecord& record);
+
+  // Radiance's sumambient(): adds w_i × (extrapolated value) of every usable
+  // record to `sum` and returns Σ w_i. `side_normal` is the unperturbed
+  // normal on the sampled side, `shading_normal` the perturbed one.
+  // Thread-safe against concurrent inserts.
+  double interpolate(const Vec3& p_world, const Vec3& side_normal, const Vec3& shading_normal, int ambient_depth,
+                     double ray_weight, rad::Color& sum) const;
+
+  std::size_t size() const { return records_.load(std::memory_order_relaxed); }
+  std::size_t memoryBytes() const;
+
+ private:
+  struct Entry;
+  struct Node;
+  double sumNode(const Node& node, const Vec3& corner, double size, const struct LookupContext& ctx,
+                 rad::Color& sum) const;
+
+  Vec3 cube_min_world_;
+  double cube_size_world_;
+  double accuracy_;
+  double min_radius_world_;
+  Node* root_;
+  std::atomic<std::size_t> records_{0};
+  std::atomic<std::size_t> node_blocks_{0};
+};
+
+}  // namespace engine
