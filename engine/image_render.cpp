@@ -27,8 +27,9 @@ void renderStratifiedRows(const Tracer& tracer, const ImageSetup& s, int row_beg
           for (int x = r.cols().begin(); x != r.cols().end(); ++x) {
             Sampler sampler = cellSampler(s, x, row);
             rad::Color c;
-            if (auto ray = cellRay(s, x, row, sampler))
-              c = tracer.trace(*ray, RayState{}, sampler).radiance;
+            // The sum of the components in ComponentId order, as capict
+            // composites its buffers (Tracer::trace() gives the same).
+            if (auto ray = cellRay(s, x, row, sampler)) c = tracer.traceComponents(*ray, sampler).total();
             out[static_cast<size_t>(row - row_begin) * s.xres + x] = c;
           }
       });

@@ -67,11 +67,13 @@ void RenderSession::prepare() {
   setup_ = ImageSetup{frame, res.x_pixels, res.y_pixels, cmd_.picture.pixel_jitter, render.seed};
 }
 
+rad::Header RenderSession::outputHeader() const {
+  return rendererHeader(cmd_.header_words, cmd_.view, pixel_aspect_, cmd_.picture.output_xyz);
+}
+
 void RenderSession::writePicture(const RowProducer& produce) {
   rad::ByteOutput out(stdout, "<stdout>");
-  ScanlineWriter writer(out,
-                        rendererHeader(cmd_.header_words, cmd_.view, pixel_aspect_, cmd_.picture.output_xyz),
-                        setup_.xres, setup_.yres, cmd_.picture.output_xyz);
+  ScanlineWriter writer(out, outputHeader(), setup_.xres, setup_.yres, cmd_.picture.output_xyz);
   ProgressReporter progress(program_, cmd_.picture.report_interval_s, isatty(STDERR_FILENO) != 0);
   progress.start(tracer_->rayCount());
   // Bands of rows: enough work per band for every thread, small enough that
@@ -87,10 +89,14 @@ void RenderSession::writePicture(const RowProducer& produce) {
   progress.finish(tracer_->rayCount());
 }
 
-int runRenderer(int argc, char** argv,
+int runRenderer(int argc, char** argv, const char* usage,
                 const std::function<int(const std::vector<std::string>&)>& body) {
   std::vector<std::string> args(argv, argv + argc);
   const std::string program = baseName(args.empty() ? "render" : args[0]);
+  if (args.size() == 2 && args[1] == "--help") {
+    std::fputs(usage, stdout);
+    return 0;
+  }
   try {
     return body(args);
   } catch (const rad::IoError& e) {

@@ -12,6 +12,7 @@
 #include "engine/render_command.h"
 #include "engine/tracer.h"
 #include "parser/scene.h"
+#include "rad/header.h"
 #include "rad/view.h"
 
 namespace engine {
@@ -33,6 +34,8 @@ class RenderSession {
   const ImageSetup& image() const { return setup_; }
   const Tracer& tracer() const { return *tracer_; }
   int threads() const { return threads_; }
+  // The picture header (rpict's lines) this session writes.
+  rad::Header outputHeader() const;
 
   // Computes rows [begin, end) of the picture into `out` (xres per row).
   using RowProducer = std::function<void(int row_begin, int row_end, rad::Color* out)>;
@@ -53,6 +56,8 @@ class RenderSession {
 
 // main() for the renderer programs: runs `body` and turns exceptions into
 // "program: message" and an exit status (1 for bad input, 2 for system errors).
-int runRenderer(int argc, char** argv, const std::function<int(const std::vector<std::string>&)>& body);
+// `--help` prints `usage` and exits 0 (-defaults lists every option's value).
+int runRenderer(int argc, char** argv, const char* usage,
+                const std::function<int(const std::vector<std::string>&)>& body);
 
 }  // namespace engine

@@ -14,6 +14,17 @@ class Sampler {
     next32();
   }
 
+  // An independent stream derived from this one's current state and `tag`,
+  // leaving this one unchanged: lets each component of a pixel draw its own
+  // numbers whatever else is computed.
+  Sampler fork(std::uint32_t tag) const {
+    Sampler s = *this;
+    s.state_ = mix(state_ ^ mix(0xD1B54A32D192ED03ull * (tag + 1)));
+    s.inc_ = (mix(inc_ + tag) << 1) | 1u;
+    s.next32();
+    return s;
+  }
+
   // Uniform in [0, 1).
   double next1D() {
     const std::uint64_t hi = next32(), lo = next32();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <numbers>
 #include <string>
@@ -80,23 +81,92 @@ DirectScratch& directScratch() {
 
 struct RayEngine::Accum {
   rad::Color total;
-  Components* split = nullptr;
+  const Split* split = nullptr;
   void add(ComponentId id, const rad::Color& c) {
     total += c;
-    if (split) split->radiance[static_cast<std::size_t>(id)] += c;
+    if (split) split->radiance->radiance[static_cast<std::size_t>(id)] += c;
   }
 };
 
+namespace {
+
+using Split = RayEngine::Split;
+using Path = RayEngine::Path;
+
+// Records a component's material coefficient at the first hit (summed when
+// two parts, e.g. reflected and transmitted diffuse, share a component).
+void noteCoefficient(const Split* split, ComponentId id, const rad::Color& c) {
+  if (split && split->coefficient) (*split->coefficient)[static_cast<std::size_t>(id)] += c;
+}
+
+// Whether a component's work is to be done here: always below the first
+// hit, only for masked components at it.
+bool computes(const Split* split, ComponentId id) { return !split || split->wants(id); }
+
+// The stream a component's work at this hit draws from: at a primary ray's
+// first hit its own fork of the pixel's stream (which nothing else draws
+// from), so that its value does not depend on which other components are
+// computed; below the first hit, the ray's own stream.
+Sampler& componentStream(const Split* split, ComponentId id, Sampler& sampler, Sampler& storage) {
+  if (!split) return sampler;
+  storage = sampler.fork(static_cast<std::uint32_t>(id));
+  return storage;
+}
+
+// tracePrimary(): the first shaded hit is reached; record where it is and
+// what path arrived there (shadeComponents() resumes from exactly this).
+bool capture(const Split* split, const Ray& ray, const SurfaceHit& hit, const Path& path) {
+  if (!split || !split->capture) return false;
+  split->capture->ray = ray;
+  split->capture->hit = hit;
+  split->capture->travelled = path.eye_distance;
+  *split->captured = true;
+  return true;
+}
+
+// The path of a primary ray arriving at a recorded first hit: the trans
+// ancestry bit of pass-through surfaces is not recorded since nothing tests
+// it (only shadow, ambient and specular bits change how surfaces shade).
+Path primaryPath(double travelled) {
+  Path p;
+  p.ancestry = bit(RayKind::primary);
+  p.eye_distance = travelled;
+  return p;
+}
+
+}  // namespace
+
 RayEngine::RayEngine(const parser::Scene& scene, const RenderOptions& options, Intersector intersector,
-                     double scene_size)
+                     double scene_size, const Vec3& scene_min)
     : scene_(scene), options_(options), intersect_(intersector), scene_size_(scene_size) {
   materials_ = buildMaterials(scene);
   lights_ = buildLightSources(scene, materials_, options_);
-  if (options_.ambient_bounces > 0 && options_.ambient_divisions > 0)
-    throw parser::SceneError("-ab " + std::to_string(options_.ambient_bounces) +
-                             ": indirect lighting is not supported yet (use -ab 0)");
   if (options_.max_reflections <= 0 && options_.min_weight <= 0)
     throw parser::SceneError("zero ray weight in Russian roulette (-lr <= 0 needs -lw > 0)");
+  if (options_.ambient_bounces > 0 && options_.ambient_divisions > 0) {
+    ambient_ = std::make_unique<AmbientCalculator>(options_, scene_size, scene_min);
+    // -ae/-ai by modifier name (Radiance tests the surface's modifier): with
+    // an include list, everything else is excluded.
+    const auto listed = [&](const std::vector<std::string>& names, std::string_view name) {
+      return std::find(names.begin(), names.end(), name) != names.end();
+    };
+    if (!options_.ambient_excluded.empty() || !options_.ambient_included.empty()) {
+      ambient_excluded_.assign(scene.objects().size(), 0);
+      for (std::size_t i = 0; i < ambient_excluded_.size(); ++i) {
+        const std::string_view name = scene.objects()[i].name;
+        ambient_excluded_[i] = options_.ambient_included.empty() ? listed(options_.ambient_excluded, name)
+                                                                 : !listed(options_.ambient_included, name);
+      }
+    }
+  }
+}
+
+// CAPICT_DEBUG_AMB in the environment: the cache size, its memory and the
+// ray count on stderr at the end (bench/ambient_bench.sh reads them).
+RayEngine::~RayEngine() {
+  if (ambient_ && std::getenv("CAPICT_DEBUG_AMB"))
+    std::fprintf(stderr, "cache %zu records, %zu bytes, rays %llu\n", ambient_->cacheSize(), ambient_->memoryBytes(),
+                 static_cast<unsigned long long>(rayCount()));
 }
 
 TraceResult RayEngine::trace(const Ray& ray, const RayState& state, Sampler& sampler) const {
@@ -105,19 +175,45 @@ TraceResult RayEngine::trace(const Ray& ray, const RayState& state, Sampler& sam
   path.ancestry = bit(state.kind) | (state.diffuse_ancestry ? bit(RayKind::rambient) : 0);
   path.weight = state.weight;
   path.level = state.reflection_level;
+  if (state.kind == RayKind::primary) {  // as tpict and capict compute it
+    Components split;
+    const Split s{&split};
+    const Result r = traceRay(ray, path, sampler, &s);
+    return {split.total(), r.distance};
+  }
   const Result r = traceRay(ray, path, sampler, nullptr);
   return {r.color, r.distance};
 }
 
-Components RayEngine::traceComponents(const Ray& ray, Sampler& sampler) const {
+Components RayEngine::traceComponents(const Ray& ray, Sampler& sampler, double* distance) const {
   Components split;
-  Path path;
-  path.ancestry = bit(RayKind::primary);
-  traceRay(ray, path, sampler, &split);
+  const Split s{&split};
+  const Result r = traceRay(ray, primaryPath(0.0), sampler, &s);
+  if (distance) *distance = r.distance;
   return split;
 }
 
-RayEngine::Result RayEngine::traceRay(const Ray& ray, const Path& path, Sampler& sampler, Components* split) const {
+std::optional<PrimaryHit> RayEngine::tracePrimary(const Ray& ray, const Sampler& sampler) const {
+  PrimaryHit first{ray, SurfaceHit{}, sampler};
+  bool captured = false;
+  Components unused;
+  const Split s{&unused, nullptr, 0, &first, &captured};
+  Sampler scratch = sampler;  // pass-throughs draw nothing; kept apart anyway
+  traceRay(ray, primaryPath(0.0), scratch, &s);
+  if (!captured) return std::nullopt;
+  return first;
+}
+
+ComponentSample RayEngine::shadeComponents(const PrimaryHit& first, ComponentMask mask) const {
+  ComponentSample out;
+  const Split s{&out.radiance, &out.coefficient, mask & kAllComponents};
+  Sampler sampler = first.sampler;
+  shadeHit(first.ray, first.hit, primaryPath(first.travelled), sampler, &s);
+  out.coefficient[static_cast<std::size_t>(ComponentId::direct)] = {1.f, 1.f, 1.f};
+  return out;
+}
+
+RayEngine::Result RayEngine::traceRay(const Ray& ray, const Path& path, Sampler& sampler, const Split* split) const {
   ray_count_.fetch_add(1, std::memory_order_relaxed);
   if (const auto hit = intersect_(ray)) return shadeHit(ray, *hit, path, sampler, split);
   if (std::isfinite(ray.tmax)) return {};  // stopped by the aft clipping plane (-va): black, not the sky
@@ -125,7 +221,7 @@ RayEngine::Result RayEngine::traceRay(const Ray& ray, const Path& path, Sampler&
 }
 
 RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler,
-                                      Components* split) const {
+                                      const Split* split) const {
   const std::int32_t material = scene_.objects()[static_cast<std::size_t>(hit.object)].material;
   if (material == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
   // -i: view rays (and rays passed straight on from them) measure irradiance:
@@ -146,7 +242,7 @@ RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, con
 }
 
 RayEngine::Result RayEngine::shadeMaterial(std::int32_t material, const Ray& ray, const SurfaceHit& hit,
-                                           const Path& path, Sampler& sampler, Components* split) const {
+                                           const Path& path, Sampler& sampler, const Split* split) const {
   const MaterialParams& params = materials_[static_cast<std::size_t>(material)];
   return std::visit(
       [&](const auto& m) -> Result {
@@ -163,7 +259,7 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t material, const Ray& ray
 // raytrans(): the ray continues unchanged behind the surface, whatever the
 // limits, and keeps its component split (it has not really hit anything).
 RayEngine::Result RayEngine::passThrough(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler,
-                                         Components* split) const {
+                                         const Split* split) const {
   Path child = path;
   child.kind = RayKind::trans;
   child.ancestry |= bit(RayKind::trans);
@@ -174,7 +270,8 @@ RayEngine::Result RayEngine::passThrough(const Ray& ray, const SurfaceHit& hit, 
 }
 
 // A ray that left the scene sees the distant sources (scene-format.md §5.1).
-RayEngine::Result RayEngine::escape(const Ray& ray, const Path& path, Sampler& sampler, Components* split) const {
+RayEngine::Result RayEngine::escape(const Ray& ray, const Path& path, Sampler& sampler, const Split* split) const {
+  if (split && split->capture) return {};  // no first hit: tracePrimary() gives nullopt
   const auto in_cone = [&](const LightSource& s) {
     return 2.0 * kPi * (1.0 - ray.dir_world.dot(s.location_world)) <= s.size;
   };
@@ -246,15 +343,43 @@ bool RayEngine::spawn(const Path& parent, double parent_t, RayKind kind, rad::Co
   return child.weight >= lw && child.level <= std::abs(lr);
 }
 
-// multambient(): with no ambient bounces (the only mode so far) the indirect
-// light is the -av constant. The ambient calculation (rpict-options.md §7,
-// engine/ambient.h) plugs in here: its query needs exactly these arguments,
-// with path.weight and path.ambient_depth, and its sample rays are traced
-// with kind rambient/tambient and ambient_depth + 1.
-rad::Color RayEngine::ambient(const rad::Color& coef, const Vec3& /*point_world*/,
-                              const Vec3& /*surface_normal_world*/, const Vec3& /*shading_normal_world*/,
-                              const Path& /*path*/, Sampler& /*sampler*/) const {
-  return mul(coef, options_.ambient_value);
+// multambient(): `coef` times the indirect light at the hit. Sample rays are
+// rayorigin()'s RAMBIENT/TAMBIENT children of the arriving ray: weight and
+// -lr/-lw/roulette from spawn(), ambient depth + 1 handed to every
+// descendant, and the ancestry bit that makes light sources black to them
+// (the direct calculation already counted those).
+rad::Color RayEngine::ambient(const rad::Color& coef, const SurfaceHit& hit, const Vec3& surface_normal_world,
+                              const Vec3& shading_normal_world, const Path& path, Sampler& sampler) const {
+  if (!ambient_) return mul(coef, options_.ambient_value);
+  AmbientQuery q;
+  q.point_world = hit.point_world;
+  q.surface_normal_world = surface_normal_world;
+  q.shading_normal_world = shading_normal_world;
+  q.coefficient = coef;
+  q.ray_weight = path.weight;
+  q.ambient_depth = path.ambient_depth;
+  if (!ambient_excluded_.empty()) {
+    const std::int32_t mod = scene_.objects()[static_cast<std::size_t>(hit.object)].material;
+    q.excluded = mod >= 0 && ambient_excluded_[static_cast<std::size_t>(mod)];
+  }
+  // Captures by reference: lives on the stack for the call, no allocation.
+  const auto trace_sample = [&](const AmbientSampleRay& s) -> AmbientSampleResult {
+    rad::Color c = s.coefficient;
+    Path child;
+    if (!spawn(path, hit.t, s.transmitted ? RayKind::tambient : RayKind::rambient, &c, child, sampler)) return {};
+    child.ambient_depth = s.ambient_depth;
+    const Result r = traceRay(s.ray, child, sampler, nullptr);
+    AmbientSampleResult out{r.color, r.distance, true};
+    // A roulette survivor's coefficient was raised: the estimate needs the
+    // same boost (the calculator does not apply the coefficient itself).
+    const double before = maxChannel(s.coefficient);
+    if (before > 0) {
+      const double boost = maxChannel(c) / before;
+      if (boost != 1.0) out.radiance = scaled(out.radiance, boost);
+    }
+    return out;
+  };
+  return mul(coef, ambient_->ambient(q, sampler, trace_sample));
 }
 
 rad::Color RayEngine::sourceRadiance(int index, const Ray& ray, int depth) const {
@@ -386,7 +511,7 @@ void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, 
 }
 
 RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray, const SurfaceHit& hit,
-                                         const Path& path, Sampler& sampler, Components* split) const {
+                                         const Path& path, Sampler& sampler, const Split* split) const {
   const bool shadow = path.ancestry & kShadowBits;
   if (shadow && !m.has_transmission) return {rad::Color{}, hit.t};  // opaque to shadow rays
   double rod = hit.rod(ray);
@@ -395,6 +520,13 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
     if (!options_.back_faces_visible) return passThrough(ray, hit, path, sampler, split);
     normal = -normal, rod = -rod;
   }
+  if (capture(split, ray, hit, path)) return {};
+  // Each component's random stream at a first hit (the ray's own below it).
+  Sampler spec_storage = sampler, gloss_storage = sampler, diffuse_storage = sampler, direct_storage = sampler;
+  Sampler& spec_stream = componentStream(split, ComponentId::indirect_specular, sampler, spec_storage);
+  Sampler& gloss_stream = componentStream(split, ComponentId::indirect_glossy, sampler, gloss_storage);
+  Sampler& diffuse_stream = componentStream(split, ComponentId::indirect_diffuse, sampler, diffuse_storage);
+  Sampler& direct_stream = componentStream(split, ComponentId::direct, sampler, direct_storage);
   const Vec3& v = ray.dir_world;
   Accum acc{{}, split};
   Result result;
@@ -427,9 +559,11 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
   // Pure specular transmission: one straight-through ray (shadow rays too).
   if (has_tspec && pure) {
     rad::Color coef = scaled(color, tspec);
+    noteCoefficient(split, ComponentId::indirect_specular, coef);
     Path child;
-    if (spawn(path, hit.t, RayKind::trans, &coef, child, sampler)) {
-      const Result r = traceRay(continuation(ray, hit, transmitted_dir), child, sampler, nullptr);
+    if (computes(split, ComponentId::indirect_specular) &&
+        spawn(path, hit.t, RayKind::trans, &coef, child, spec_stream)) {
+      const Result r = traceRay(continuation(ray, hit, transmitted_dir), child, spec_stream, nullptr);
       acc.add(ComponentId::indirect_specular, mul(r.color, coef));
       if (tspec >= 1.0 - kTiny) result.distance = hit.t + r.distance;
     }
@@ -457,10 +591,12 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
   // Pure specular reflection: one mirror ray.
   if (has_rspec && pure) {
     rad::Color coef = specular_color;
+    noteCoefficient(split, ComponentId::indirect_specular, coef);
     Path child;
-    if (spawn(path, hit.t, RayKind::reflected, &coef, child, sampler)) {
+    if (computes(split, ComponentId::indirect_specular) &&
+        spawn(path, hit.t, RayKind::reflected, &coef, child, spec_stream)) {
       const Vec3 dir = (v + 2.0 * pdot * normal).normalized();
-      const Result r = traceRay(rayFrom(hit.point_world, dir), child, sampler, nullptr);
+      const Result r = traceRay(rayFrom(hit.point_world, dir), child, spec_stream, nullptr);
       acc.add(ComponentId::indirect_specular, mul(r.color, coef));
     }
   }
@@ -470,7 +606,11 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
   }
 
   // Rough specular: importance-sampled rays (gaussamp, scene-format.md §4.1.1).
-  if (!pure && ((has_rspec && !rspec_below) || (has_tspec && !tspec_below))) {
+  if (!pure && has_rspec && !rspec_below) noteCoefficient(split, ComponentId::indirect_glossy, specular_color);
+  if (!pure && has_tspec && !tspec_below) noteCoefficient(split, ComponentId::indirect_glossy, scaled(color, tspec));
+  if (!pure && ((has_rspec && !rspec_below) || (has_tspec && !tspec_below)) &&
+      computes(split, ComponentId::indirect_glossy)) {
+    Sampler& sampler = gloss_stream;  // every draw below is the glossy component's
     Vec3 u, w;
     orthonormalBasis(normal, u, w);
     const double ss = options_.specular_sampling;
@@ -534,14 +674,19 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
   }
 
   // Indirect diffuse (the -av constant at -ab 0).
+  const bool diffuse_wanted = computes(split, ComponentId::indirect_diffuse);
   if (rdiff > kTiny) {
     rad::Color coef = scaled(color, rdiff);
     if (rspec_below) coef += specular_color;  // unsampled gloss goes with the ambient
-    acc.add(ComponentId::indirect_diffuse, ambient(coef, hit.point_world, normal, normal, path, sampler));
+    noteCoefficient(split, ComponentId::indirect_diffuse, coef);
+    if (diffuse_wanted)
+      acc.add(ComponentId::indirect_diffuse, ambient(coef, hit, normal, normal, path, diffuse_stream));
   }
   if (tdiff > kTiny) {
     const rad::Color coef = scaled(color, tspec_below ? trans : tdiff);
-    acc.add(ComponentId::indirect_diffuse, ambient(coef, hit.point_world, normal, -normal, path, sampler));
+    noteCoefficient(split, ComponentId::indirect_diffuse, coef);
+    if (diffuse_wanted)
+      acc.add(ComponentId::indirect_diffuse, ambient(coef, hit, normal, -normal, path, diffuse_stream));
   }
 
   // Direct: dirnorm() for each source sample.
@@ -576,17 +721,30 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
   };
   Path here = path;
   here.eye_distance += hit.t;
-  direct(hit.point_world, normal, here, acc, sampler, coefficient);
+  if (!split) {
+    direct(hit.point_world, normal, here, acc, sampler, coefficient);
+  } else if (split->wants(ComponentId::direct)) {
+    // At a first hit the shadow-test threshold (-dt) sees the direct light
+    // only, so that the direct component does not depend on the others.
+    Accum own{{}, split};
+    direct(hit.point_world, normal, here, own, direct_stream, coefficient);
+    acc.total += own.total;
+  }
   result.color = acc.total;
   return result;
 }
 
 RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Ray& ray, const SurfaceHit& hit,
-                                        const Path& path, Sampler& sampler, Components* split) const {
+                                        const Path& path, Sampler& sampler, const Split* split) const {
   const bool shadow = path.ancestry & kShadowBits;
   double rod = hit.rod(ray);
   if (!options_.back_faces_visible && rod <= 0) return passThrough(ray, hit, path, sampler, split);
   if (m.opaque && shadow) return {rad::Color{}, hit.t};
+  if (capture(split, ray, hit, path)) return {};
+  Sampler transmission_storage = sampler, reflection_storage = sampler;
+  Sampler& transmission_stream =
+      componentStream(split, ComponentId::glass_transmission, sampler, transmission_storage);
+  Sampler& reflection_stream = componentStream(split, ComponentId::glass_reflection, sampler, reflection_storage);
   Vec3 normal = hit.normal_world;
   if (rod < 0) normal = -normal, rod = -rod;
   const double pdot = std::max(rod, 1e-9);
@@ -608,9 +766,11 @@ RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Ray& ray, 
       coef[i] = static_cast<float>(0.5 * (1 - rs) * (1 - rs) * d / (1 - rs * rs * d * d) +
                                    0.5 * (1 - rp) * (1 - rp) * d / (1 - rp * rp * d * d));
     }
+    noteCoefficient(split, ComponentId::glass_transmission, coef);
     Path child;
-    if (spawn(path, hit.t, RayKind::trans, &coef, child, sampler)) {
-      const Result r = traceRay(continuation(ray, hit, ray.dir_world), child, sampler, nullptr);
+    if (computes(split, ComponentId::glass_transmission) &&
+        spawn(path, hit.t, RayKind::trans, &coef, child, transmission_stream)) {
+      const Result r = traceRay(continuation(ray, hit, ray.dir_world), child, transmission_stream, nullptr);
       acc.add(ComponentId::glass_transmission, mul(r.color, coef));
       transmitted_distance = hit.t + r.distance;
     }
@@ -622,11 +782,13 @@ RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Ray& ray, 
     coef[i] = static_cast<float>(0.5 * rs * (1 + (1 - 2 * rs) * d) / (1 - rs * rs * d) +
                                  0.5 * rp * (1 + (1 - 2 * rp) * d) / (1 - rp * rp * d));
   }
+  noteCoefficient(split, ComponentId::glass_reflection, coef);
   rad::Color reflected;
   Path child;
-  if (spawn(path, hit.t, RayKind::reflected, &coef, child, sampler)) {
+  if (computes(split, ComponentId::glass_reflection) &&
+      spawn(path, hit.t, RayKind::reflected, &coef, child, reflection_stream)) {
     const Vec3 dir = (ray.dir_world + 2.0 * pdot * normal).normalized();
-    const Result r = traceRay(rayFrom(hit.point_world, dir), child, sampler, nullptr);
+    const Result r = traceRay(rayFrom(hit.point_world, dir), child, reflection_stream, nullptr);
     reflected = mul(r.color, coef);
     acc.add(ComponentId::glass_reflection, reflected);
     if (hit.flat) reflected_distance = hit.t + r.distance;
@@ -636,7 +798,7 @@ RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Ray& ray, 
 }
 
 RayEngine::Result RayEngine::shadeMirror(const MirrorMaterial& m, const Ray& ray, const SurfaceHit& hit,
-                                         const Path& path, Sampler& sampler, Components* split) const {
+                                         const Path& path, Sampler& sampler, const Split* split) const {
   const double rod = hit.rod(ray);
   const LightSource* aimed =
       path.aimed_source >= 0 ? &lights_.sources[static_cast<std::size_t>(path.aimed_source)] : nullptr;
@@ -656,20 +818,23 @@ RayEngine::Result RayEngine::shadeMirror(const MirrorMaterial& m, const Ray& ray
     }
   }
   if (aimed && !relaying) return {rad::Color{}, hit.t};  // a shadow ray aimed elsewhere
-  if (rod < 0) {
-    if (!options_.back_faces_visible) return passThrough(ray, hit, path, sampler, split);
-    return {rad::Color{}, hit.t};  // the back is black
-  }
+  if (rod < 0 && !options_.back_faces_visible) return passThrough(ray, hit, path, sampler, split);
+  if (capture(split, ray, hit, path)) return {};
+  if (rod < 0) return {rad::Color{}, hit.t};  // the back is black
   rad::Color coef = m.color;
+  noteCoefficient(split, ComponentId::mirror, coef);
+  if (!computes(split, ComponentId::mirror)) return {rad::Color{}, hit.t};
+  Sampler mirror_storage = sampler;
+  Sampler& stream = componentStream(split, ComponentId::mirror, sampler, mirror_storage);
   Path child;
-  const bool go = spawn(path, hit.t, RayKind::reflected, &coef, child, sampler);
+  const bool go = spawn(path, hit.t, RayKind::reflected, &coef, child, stream);
   if (relaying) {
     child.aimed_source = aimed->parent;  // the image's source is the next target
   } else if (!go) {
     return {rad::Color{}, hit.t};
   }
   const Vec3 dir = (ray.dir_world + 2.0 * rod * hit.normal_world).normalized();
-  const Result r = traceRay(rayFrom(hit.point_world, dir), child, sampler, nullptr);
+  const Result r = traceRay(rayFrom(hit.point_world, dir), child, stream, nullptr);
   Accum acc{{}, split};
   const rad::Color value = mul(r.color, coef);
   acc.add(ComponentId::mirror, value);
@@ -678,7 +843,7 @@ RayEngine::Result RayEngine::shadeMirror(const MirrorMaterial& m, const Ray& ray
 }
 
 RayEngine::Result RayEngine::shadeEmitter(const EmitterMaterial& m, const Ray& ray, const SurfaceHit& hit,
-                                          const Path& path, Sampler& sampler, Components* split) const {
+                                          const Path& path, Sampler& sampler, const Split* split) const {
   const bool shadow = path.ancestry & kShadowBits;
   const double rod = hit.rod(ray);
   const Result black{rad::Color{}, hit.t};
@@ -705,14 +870,13 @@ RayEngine::Result RayEngine::shadeEmitter(const EmitterMaterial& m, const Ray& r
     if (m.alternate >= 0) return shadeMaterial(m.alternate, ray, hit, path, sampler, split);
     return passThrough(ray, hit, path, sampler, split);
   }
-  if (!options_.sources_visible && !shadow && !far_glow(path.eye_distance + hit.t)) return black;
-  if (rod < 0) {
-    if (!options_.back_faces_visible) return passThrough(ray, hit, path, sampler, split);
-    return black;
-  }
+  const bool hidden = !options_.sources_visible && !shadow && !far_glow(path.eye_distance + hit.t);  // -dv-
+  if (!hidden && rod < 0 && !options_.back_faces_visible) return passThrough(ray, hit, path, sampler, split);
+  if (capture(split, ray, hit, path)) return {};
+  if (hidden || rod < 0) return black;  // the back of a source is black
   if (m.kind == EmitterKind::spotlight && outsideSpot(m, -ray.dir_world)) return black;
   Accum acc{{}, split};
-  acc.add(ComponentId::direct, m.radiance);
+  if (computes(split, ComponentId::direct)) acc.add(ComponentId::direct, m.radiance);
   return {acc.total, hit.t};
 }
 

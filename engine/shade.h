@@ -5,9 +5,11 @@
 // tiny analytic intersector.
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "engine/ambient.h"
 #include "engine/light_source.h"
 #include "engine/material.h"
 #include "engine/ray.h"
@@ -26,21 +28,31 @@ struct Intersector {
   std::optional<SurfaceHit> operator()(const Ray& ray) const { return function(context, ray); }
 };
 
-// Components at -ab 0: light sources and emission go to `direct`, and the
-// -av ambient term goes to `indirect_diffuse` (it is what the ambient
-// calculation will replace), so that the breakable diffuse buffer already
-// holds its stand-in.
+// Light sources and emission go to `direct`; the ambient calculation (or
+// the -av term at -ab 0) goes to `indirect_diffuse`.
 class RayEngine {
  public:
-  // Throws parser::SceneError for unsupported types, bad arguments, illegal
-  // light sources, and for -ab > 0 (indirect lighting comes later).
-  RayEngine(const parser::Scene& scene, const RenderOptions& options, Intersector intersector, double scene_size);
+  // Throws parser::SceneError for unsupported types, bad arguments and
+  // illegal light sources; std::runtime_error for an unusable -af file.
+  // `scene_min`/`scene_size`: the scene cube (lower corner, side), which
+  // bounds the irradiance cache and sets -ar's radii.
+  RayEngine(const parser::Scene& scene, const RenderOptions& options, Intersector intersector, double scene_size,
+            const Vec3& scene_min = Vec3::Zero());
+  ~RayEngine();
 
+  // Primary rays (state.kind == primary) are traced as traceComponents()
+  // and summed in ComponentId order, so that trace(), tpict and capict's
+  // composite agree bit for bit.
   TraceResult trace(const Ray& ray, const RayState& state, Sampler& sampler) const;
-  Components traceComponents(const Ray& ray, Sampler& sampler) const;
+  Components traceComponents(const Ray& ray, Sampler& sampler, double* distance = nullptr) const;
+  // Tracer::tracePrimary / shadeComponents (see tracer.h for the contract).
+  std::optional<PrimaryHit> tracePrimary(const Ray& ray, const Sampler& sampler) const;
+  ComponentSample shadeComponents(const PrimaryHit& hit, ComponentMask mask) const;
   std::uint64_t rayCount() const { return ray_count_.load(std::memory_order_relaxed); }
   double sceneSize() const { return scene_size_; }
   const LightSources& lightSources() const { return lights_; }
+  // The ambient calculation; null at -ab 0 (or -ad 0), where -av is used.
+  const AmbientCalculator* ambientCalculator() const { return ambient_.get(); }
 
   // Internal per-ray state (public so the shaders in shade.cpp can use it).
   struct Path {
@@ -57,24 +69,37 @@ class RayEngine {
     double distance = 1e10;       // effective distance (rpict -z); 1e10 when nothing was hit
   };
   struct Accum;
+  // A primary ray's component split, carried down to its first shaded hit
+  // (through pass-through surfaces) and no further. At that hit each
+  // component draws from its own fork of the pixel's stream, only masked
+  // components are computed, and coefficients are recorded when asked.
+  struct Split {
+    Components* radiance = nullptr;
+    std::array<rad::Color, kComponentCount>* coefficient = nullptr;  // filled when non-null
+    ComponentMask mask = kAllComponents;
+    // tracePrimary(): record the first shaded hit there and shade nothing.
+    PrimaryHit* capture = nullptr;
+    bool* captured = nullptr;
+    bool wants(ComponentId id) const { return (mask & componentBit(id)) != 0; }
+  };
 
-  Result traceRay(const Ray& ray, const Path& path, Sampler& sampler, Components* split) const;
+  Result traceRay(const Ray& ray, const Path& path, Sampler& sampler, const Split* split) const;
 
  private:
-  Result shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler, Components* split) const;
+  Result shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler, const Split* split) const;
   Result shadeMaterial(std::int32_t material, const Ray& ray, const SurfaceHit& hit, const Path& path,
-                       Sampler& sampler, Components* split) const;
-  Result escape(const Ray& ray, const Path& path, Sampler& sampler, Components* split) const;
+                       Sampler& sampler, const Split* split) const;
+  Result escape(const Ray& ray, const Path& path, Sampler& sampler, const Split* split) const;
   Result passThrough(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler,
-                     Components* split) const;
+                     const Split* split) const;
   Result shadeNormal(const NormalMaterial& m, const Ray& ray, const SurfaceHit& hit, const Path& path,
-                     Sampler& sampler, Components* split) const;
+                     Sampler& sampler, const Split* split) const;
   Result shadeGlass(const GlassMaterial& m, const Ray& ray, const SurfaceHit& hit, const Path& path,
-                    Sampler& sampler, Components* split) const;
+                    Sampler& sampler, const Split* split) const;
   Result shadeMirror(const MirrorMaterial& m, const Ray& ray, const SurfaceHit& hit, const Path& path,
-                     Sampler& sampler, Components* split) const;
+                     Sampler& sampler, const Split* split) const;
   Result shadeEmitter(const EmitterMaterial& m, const Ray& ray, const SurfaceHit& hit, const Path& path,
-                      Sampler& sampler, Components* split) const;
+                      Sampler& sampler, const Split* split) const;
 
   // rayorigin(): the child's path; false when -lr/-lw (or roulette) stop it.
   // May scale `coef` (roulette survivors).
@@ -83,7 +108,8 @@ class RayEngine {
   // multambient(): `coef` times the indirect light arriving at `point`.
   // `surface_normal` is the normal flipped towards the ray; `shading_normal`
   // the side gathered from (-surface_normal for diffuse transmission).
-  rad::Color ambient(const rad::Color& coef, const Vec3& point_world, const Vec3& surface_normal_world,
+  // `hit` is the surface hit (its distance and object); `path` the arriving ray's.
+  rad::Color ambient(const rad::Color& coef, const SurfaceHit& hit, const Vec3& surface_normal_world,
                      const Vec3& shading_normal_world, const Path& path, Sampler& sampler) const;
   // srcvalue(): the radiance of source `index` along `ray`, tested against
   // that source (and, for virtual ones, the mirrors relaying it) only.
@@ -101,6 +127,10 @@ class RayEngine {
   double scene_size_;
   std::vector<MaterialParams> materials_;
   LightSources lights_;
+  // One cache shared by all threads (lock-free lookups, see ambient_cache.h).
+  std::unique_ptr<AmbientCalculator> ambient_;
+  // Per modifier index: the surface's material fails -ae/-ai (use -av only).
+  std::vector<char> ambient_excluded_;
   mutable std::atomic<std::uint64_t> ray_count_{0};
 };
 

@@ -453,8 +453,9 @@ TEST(Shade, UnsupportedTypeNamesFirstUse) {
     EXPECT_EQ(std::string(e.what()), "type 'brightfunc' not supported yet: first used at t.rad:2");
   }
   EXPECT_THROW((void)World("void light l 0 0 3 1 1 1\nl cone c 0 0 0 0 0 1 1 .5\n").engine(), parser::SceneError);
-  RenderOptions o;
-  o.ambient_bounces = 1;
+  RenderOptions o;  // Russian roulette needs a weight to promote survivors to
+  o.max_reflections = -4;
+  o.min_weight = 0;
   EXPECT_THROW((void)World("void plastic p 0 0 5 .5 .5 .5 0 0\n").engine(o), parser::SceneError);
 }
 

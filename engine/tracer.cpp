@@ -17,7 +17,7 @@ struct Tracer::Impl {
 
   Impl(const parser::Scene& scene, const RenderOptions& options)
       : geometry(SceneGeometry::build(scene)),
-        engine(scene, options, Intersector{&geometry, &Impl::intersect}, geometry.size()) {}
+        engine(scene, options, Intersector{&geometry, &Impl::intersect}, geometry.size(), geometry.boundsMin()) {}
 };
 
 Tracer::Tracer(const parser::Scene& scene, const RenderOptions& options)
@@ -31,6 +31,14 @@ TraceResult Tracer::trace(const Ray& ray, const RayState& state, Sampler& sample
 
 Components Tracer::traceComponents(const Ray& ray, Sampler& sampler) const {
   return impl_->engine.traceComponents(ray, sampler);
+}
+
+std::optional<PrimaryHit> Tracer::tracePrimary(const Ray& ray, const Sampler& sampler) const {
+  return impl_->engine.tracePrimary(ray, sampler);
+}
+
+ComponentSample Tracer::shadeComponents(const PrimaryHit& hit, ComponentMask mask) const {
+  return impl_->engine.shadeComponents(hit, mask);
 }
 
 std::uint64_t Tracer::rayCount() const { return impl_->engine.rayCount(); }

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "engine/ray.h"
 #include "engine/render_options.h"
@@ -54,6 +55,50 @@ struct Components {
   }
 };
 
+// Which components to compute: bit (1 << ComponentId).
+using ComponentMask = std::uint32_t;
+inline constexpr ComponentMask kAllComponents = (1u << kComponentCount) - 1;
+inline constexpr ComponentMask componentBit(ComponentId c) { return 1u << static_cast<int>(c); }
+
+// A primary ray's first hit, kept by capict's pass 1 so that pass 2 can launch
+// the component rays from it without tracing the primary ray again.
+//
+// The first hit is the first surface that shades the ray: surfaces a primary
+// ray passes straight through (void or non-material modifiers, an illum
+// without alternate, back faces under -bv-, transparent materials under -i)
+// are skipped, and `ray` is then the segment that left the last of them (same
+// direction, origin on it, what is left of the -va clipping distance).
+struct PrimaryHit {
+  Ray ray;              // the primary ray (or its last segment, see above)
+  SurfaceHit hit;       // point, normal, object (hence material), t along `ray`
+  // The sampler state right after the primary ray was made: every component
+  // draws its own stream from it (Sampler::fork), so a component computes the
+  // same value whether it is computed alone or with all the others.
+  Sampler sampler;
+  double travelled = 0;  // distance from the eye to ray.origin_world (0 unless passed through)
+};
+
+// A primary ray's components, computed for the components in the mask (the
+// others are zero), with each component's material coefficient at the first
+// hit (computed for all, cheaply): radiance = coefficient x incoming light
+// per channel. capict interpolates the incoming light and multiplies by each
+// cell's own coefficient (the paper's Fig. 4b).
+// Coefficients: direct 1; indirect_diffuse C·rdiff (+ the specular colour
+// below -st) plus C·tdiff for diffuse transmission (the sum when both, so
+// that incoming = radiance / coefficient is their weighted mean);
+// indirect_specular the specular colour plus C·tspec for pure specular
+// transmission; indirect_glossy likewise for rough rays above -st; mirror C;
+// glass_reflection R; glass_transmission T. Zero for components the
+// material does not have (and for every component when the ray escapes).
+// With an irradiance cache (-ab > 0, -aa > 0) a component's value also
+// depends on the records the other components' rays have stored before, so
+// "alone equals with all" holds exactly at -ab 0, at -aa 0, or with a frozen
+// cache (AmbientCalculator::setFrozen).
+struct ComponentSample {
+  Components radiance;
+  std::array<rad::Color, kComponentCount> coefficient{};
+};
+
 struct TraceResult {
   rad::Color radiance;   // W/sr/m^2 per channel
   double distance = 0;   // rpict's effective ray distance (for -z), 1e10 for misses
@@ -73,8 +118,17 @@ class Tracer {
   TraceResult trace(const Ray& ray, const RayState& state, Sampler& sampler) const;
 
   // A primary ray's radiance split by component at its first hit. Summing the
-  // components gives trace()'s radiance for the same sampler state.
+  // components gives trace()'s radiance for the same sampler state (up to
+  // summation order: tpict sums Components::total(), as capict composites).
   Components traceComponents(const Ray& ray, Sampler& sampler) const;
+
+  // capict: the first hit of a primary ray (std::nullopt when it escapes or is
+  // clipped; then traceComponents() gives its radiance, all under `direct`).
+  std::optional<PrimaryHit> tracePrimary(const Ray& ray, const Sampler& sampler) const;
+  // The components in `mask` at a recorded first hit. For any hit and mask,
+  // shadeComponents(hit, kAllComponents).radiance equals traceComponents() of
+  // the same ray and sampler, component by component, bit for bit.
+  ComponentSample shadeComponents(const PrimaryHit& hit, ComponentMask mask) const;
 
   // Number of rays traced so far by all threads (for -t progress reports).
   std::uint64_t rayCount() const;

@@ -9,8 +9,18 @@
 #include "engine/image_render.h"
 #include "engine/render_session.h"
 
+namespace {
+constexpr const char* kUsage =
+    "apict: classic adaptive sampling over the -x -y grid.\n"
+    "usage: apict [rpict options] scene.rad ... > picture.hdr\n"
+    "Corners of squares -ps cells apart are traced; squares whose corners differ by\n"
+    "more than -pt are split down to single cells, the others interpolated.\n"
+    "-ps 1 traces every cell (the same picture as tpict). apict -defaults lists\n"
+    "every option; -n N sets the thread count.\n";
+}  // namespace
+
 int main(int argc, char** argv) {
-  return engine::runRenderer(argc, argv, [](const std::vector<std::string>& args) {
+  return engine::runRenderer(argc, argv, kUsage, [](const std::vector<std::string>& args) {
     engine::RenderSession session(args);
     if (session.answerInfoRequest()) return 0;
     session.prepare();
@@ -23,7 +33,8 @@ int main(int argc, char** argv) {
         session.command().picture.sample_threshold, [&](int x, int row) {
           engine::Sampler sampler = engine::cellSampler(image, x, row);
           auto ray = engine::cellRay(image, x, row, sampler);
-          return ray ? tracer.trace(*ray, engine::RayState{}, sampler).radiance : rad::Color{};
+          // Components summed in their order, as tpict and capict sum them.
+          return ray ? tracer.traceComponents(*ray, sampler).total() : rad::Color{};
         });
     session.writePicture([&](int begin, int end, rad::Color* out) {
       std::memcpy(out, grid.value.data() + static_cast<size_t>(begin) * image.xres,

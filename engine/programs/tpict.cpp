@@ -5,8 +5,17 @@
 #include "engine/image_render.h"
 #include "engine/render_session.h"
 
+namespace {
+constexpr const char* kUsage =
+    "tpict: stratified supersampling: one jittered sample (-pj) per grid cell.\n"
+    "usage: tpict [rpict options] scene.rad ... > picture.hdr\n"
+    "Reduce the grid afterwards, e.g. pfilt -x /3 -y /3 -r .6. rpict's options apply\n"
+    "(tpict -defaults lists them with their values); -n N sets the thread count\n"
+    "(default: all cores); the picture is the same whatever the thread count.\n";
+}  // namespace
+
 int main(int argc, char** argv) {
-  return engine::runRenderer(argc, argv, [](const std::vector<std::string>& args) {
+  return engine::runRenderer(argc, argv, kUsage, [](const std::vector<std::string>& args) {
     engine::RenderSession session(args);
     if (session.answerInfoRequest()) return 0;
     session.prepare();

@@ -1,0 +1,141 @@
+#!/usr/bin/env python3
+"""The paper's Tables 1 and 2 on our scenes.
+
+For each shared scene at the paper's settings (3x3 cells per output pixel,
+reduced with `pfilt -x /3 -y /3 -r .6`; cornell -ab 2, corridor and library
+-ab 1; and cornell without irradiance cache, -aa 0 -ab 1 at 2x2 cells per
+pixel), renders with tpict, apict and capict (whichever are built), plus a
+second tpict with other random numbers (-u+), and writes:
+
+  OUT/tables.md    Table 1: time and speedup over tpict;
+                   Table 2: VDP % of each renderer against tpict, and tpict
+                   against the second tpict (the noise floor)
+  OUT/figures.json every figure
+  OUT/NAME_RENDERER.hdr, OUT/NAME_RENDERER_vdp.png  pictures and VDP maps
+
+  bench/paper_tables.py [--quick] [--out DIR] [--scenes a,b] [--threads N]
+
+--quick renders 64x64-pixel outputs (a CI smoke test: not timed seriously,
+but the tables must come out with sane values). Nothing is faked: a renderer
+that is not built gets no row.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+# name, scene folder, options, cells per output pixel
+CASES = [
+    ("corridor", "corridor", ["-ab", "1"], 3),
+    ("library", "library", ["-ab", "1"], 3),
+    ("cornell", "cornell", ["-ab", "2"], 3),
+    ("cornell_noic", "cornell", ["-aa", "0", "-ab", "1"], 2),
+]
+RENDERERS = ["tpict", "apict", "capict"]
+
+
+def run_render(binary, scene_dir, name, opts, cells, size, threads, out_path, extra=()):
+    cmd = [binary, "-vf", name + ".vf", "-x", str(size * cells), "-y", str(size * cells),
+           "-n", str(threads)] + list(opts) + list(extra) + [name + ".rad"]
+    pfilt = [os.path.join(ROOT, "build", "pfilt", "pfilt"), "-x", "/%d" % cells, "-y", "/%d" % cells]
+    if cells == 3:
+        pfilt += ["-r", ".6"]
+    else:
+        pfilt.insert(1, "-1")
+    start = time.monotonic()
+    render = subprocess.Popen(cmd, cwd=scene_dir, stdout=subprocess.PIPE)
+    with open(out_path, "wb") as out:
+        filt = subprocess.run(pfilt, stdin=render.stdout, stdout=out)
+    render.stdout.close()
+    if render.wait() != 0 or filt.returncode != 0:
+        raise SystemExit("paper_tables: failed: %s | %s" % (" ".join(cmd), " ".join(pfilt)))
+    return time.monotonic() - start
+
+
+def vdp(test, ref, png):
+    pcompare = os.path.join(ROOT, "build", "pcompare", "pcompare")
+    res = subprocess.run([pcompare, test, ref, "-png", png], capture_output=True, text=True)
+    if res.returncode not in (0, 1):
+        raise SystemExit("paper_tables: pcompare failed: " + res.stderr)
+    m = re.search(r"vdp_visible=([0-9.]+)%", res.stdout)
+    n = re.search(r"mean_ratio=([0-9.]+)", res.stdout)
+    return float(m.group(1)), float(n.group(1))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "paper"))
+    ap.add_argument("--scenes", default=",".join(c[0] for c in CASES))
+    ap.add_argument("--threads", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"))
+    a = ap.parse_args()
+    size = 64 if a.quick else 512
+    os.makedirs(a.out, exist_ok=True)
+    wanted = set(a.scenes.split(","))
+    built = [r for r in RENDERERS if os.access(os.path.join(ROOT, "build", "engine", "programs", r), os.X_OK)]
+    if "tpict" not in built:
+        raise SystemExit("paper_tables: build tpict first")
+    figures = {"size": size, "threads": a.threads, "renderers": built, "scenes": {}}
+    for case, folder, opts, cells in CASES:
+        if case not in wanted:
+            continue
+        scene_dir = os.path.join(a.shared, "scenes", folder)
+        if not os.path.isdir(scene_dir):
+            raise SystemExit("paper_tables: no scene folder " + scene_dir)
+        entry = {"options": " ".join(opts), "cells_per_pixel": cells, "rows": {}}
+        for r in built + ["tpict2"]:
+            binary = os.path.join(ROOT, "build", "engine", "programs", "tpict" if r == "tpict2" else r)
+            extra = ["-u+"] if r == "tpict2" else []
+            pic = os.path.join(a.out, "%s_%s.hdr" % (case, r))
+            t = run_render(binary, scene_dir, folder, opts, cells, size, a.threads, pic, extra)
+            entry["rows"][r] = {"time_s": round(t, 3), "picture": pic}
+            print("%-13s %-7s %7.2f s" % (case, r, t), flush=True)
+        ref = entry["rows"]["tpict"]["picture"]
+        for r, row in entry["rows"].items():
+            if r == "tpict":
+                continue
+            png = os.path.join(a.out, "%s_%s_vdp.png" % (case, r))
+            row["vdp_percent"], row["mean_ratio"] = vdp(row["picture"], ref, png)
+            if r != "tpict2":
+                row["speedup"] = round(entry["rows"]["tpict"]["time_s"] / row["time_s"], 3)
+        figures["scenes"][case] = entry
+
+    lines = ["# The paper's tables on our scenes (%dx%d output pixels, %d threads)" % (size, size, a.threads), "",
+             "Table 1: render time (s, including pfilt) and speedup over tpict", "",
+             "| scene | " + " | ".join(built) + " | " + " | ".join("speedup " + r for r in built if r != "tpict") + " |",
+             "|---" * (1 + len(built) + len(built) - 1) + "|"]
+    for case, e in figures["scenes"].items():
+        rows = e["rows"]
+        lines.append("| %s | " % case + " | ".join("%.2f" % rows[r]["time_s"] for r in built) + " | " +
+                     " | ".join("%.2f" % rows[r]["speedup"] for r in built if r != "tpict") + " |")
+    lines += ["", "Table 2: VDP, % of pixels visibly different from tpict (tpict2: a second tpict, other random numbers: the noise floor)", "",
+              "| scene | " + " | ".join(r for r in built if r != "tpict") + " | tpict2 |",
+              "|---" * (len(built) + 1) + "|"]
+    for case, e in figures["scenes"].items():
+        rows = e["rows"]
+        lines.append("| %s | " % case + " | ".join("%.2f" % rows[r]["vdp_percent"] for r in built if r != "tpict") +
+                     " | %.2f |" % rows["tpict2"]["vdp_percent"])
+    with open(os.path.join(a.out, "tables.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(a.out, "figures.json"), "w") as f:
+        json.dump(figures, f, indent=1)
+    print("\n".join(lines))
+
+    # Sanity: every figure finite and in range; pictures not black.
+    for case, e in figures["scenes"].items():
+        for r, row in e["rows"].items():
+            assert row["time_s"] > 0, (case, r)
+            if "vdp_percent" in row:
+                assert 0.0 <= row["vdp_percent"] <= 100.0, (case, r, row)
+                assert 0.5 < row["mean_ratio"] < 2.0, ("mean luminance far from tpict's", case, r, row)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,148 @@
+#include "engine/component_sampler.h"
+
+#include <tbb/parallel_for.h>
+
+#include <optional>
+
+#include "engine/adaptive_grid.h"
+
+namespace engine {
+
+const char* bufferName(BufferId id) {
+  switch (id) {
+    case BufferId::direct: return "direct";
+    case BufferId::indirect_diffuse: return "indirect_diffuse";
+    case BufferId::indirect_specular: return "indirect_specular";
+    case BufferId::indirect_glossy: return "indirect_glossy";
+    case BufferId::glass_reflection: return "glass_reflection";
+    case BufferId::count: break;
+  }
+  return "?";
+}
+
+ComponentSamplerOptions defaultComponentSampling() {
+  ComponentSamplerOptions o;
+  o.sampling[static_cast<int>(BufferId::direct)] = {4, 0.05};
+  o.sampling[static_cast<int>(BufferId::indirect_diffuse)] = {8, 0.05};
+  o.sampling[static_cast<int>(BufferId::indirect_specular)] = {4, 0.05};
+  o.sampling[static_cast<int>(BufferId::indirect_glossy)] = {4, 0.05};
+  o.sampling[static_cast<int>(BufferId::glass_reflection)] = {4, 0.05};
+  return o;
+}
+
+namespace {
+
+// The tracer component each breakable buffer holds.
+constexpr ComponentId kBreakable[] = {ComponentId::indirect_diffuse, ComponentId::indirect_specular,
+                                      ComponentId::indirect_glossy, ComponentId::glass_reflection};
+constexpr ComponentMask kDirectPass = componentBit(ComponentId::direct) |
+                                      componentBit(ComponentId::mirror) |
+                                      componentBit(ComponentId::glass_transmission);
+
+int index(ComponentId c) { return static_cast<int>(c); }
+
+// What pass 0 keeps per cell.
+struct Cell {
+  std::optional<PrimaryHit> primary;
+  // For a primary ray that hit nothing: its whole radiance (the sky, sources).
+  rad::Color escaped;
+  std::array<rad::Color, kComponentCount> coefficient{};
+};
+
+rad::Color divideChannels(const rad::Color& a, const rad::Color& b) {
+  rad::Color r;
+  for (int i = 0; i < 3; ++i) r[i] = b[i] > 0.f ? a[i] / b[i] : 0.f;
+  return r;
+}
+
+rad::Color multiplyChannels(const rad::Color& a, const rad::Color& b) {
+  return rad::Color(a[0] * b[0], a[1] * b[1], a[2] * b[2]);
+}
+
+}  // namespace
+
+ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
+                                  const ComponentSamplerOptions& options) {
+  const int w = image.xres, h = image.yres;
+  const size_t n = static_cast<size_t>(w) * h;
+  rad::LargeBuffer<Cell> cells(n);
+
+  // Pass 0: primary hits and coefficients for every cell.
+  tbb::parallel_for(0, h, [&](int row) {
+    for (int x = 0; x < w; ++x) {
+      Cell& c = cells[static_cast<size_t>(row) * w + x];
+      Sampler sampler = cellSampler(image, x, row);
+      const auto ray = cellRay(image, x, row, sampler);
+      if (!ray) continue;
+      c.primary = tracer.tracePrimary(*ray, sampler);
+      if (c.primary)
+        c.coefficient = tracer.shadeComponents(*c.primary, 0).coefficient;
+      else
+        c.escaped = tracer.traceComponents(*ray, sampler).total();
+    }
+  });
+
+  ComponentBuffers out;
+  out.width = w, out.height = h;
+
+  // Pass 1: the direct pass, sampled on its radiance.
+  {
+    const BufferSampling& s = options.sampling[static_cast<int>(BufferId::direct)];
+    AdaptiveResult r = adaptiveSample(w, h, s.spacing, s.threshold, [&](int x, int row) {
+      const Cell& c = cells[static_cast<size_t>(row) * w + x];
+      if (!c.primary) return c.escaped;
+      const Components comp = tracer.shadeComponents(*c.primary, kDirectPass).radiance;
+      rad::Color sum;
+      for (ComponentId id : {ComponentId::direct, ComponentId::mirror, ComponentId::glass_transmission})
+        sum += comp.radiance[index(id)];
+      return sum;
+    });
+    const int b = static_cast<int>(BufferId::direct);
+    out.samples[b] = r.sampleCount();
+    out.radiance[b] = std::move(r.value);
+    out.sampled[b] = std::move(r.sampled);
+  }
+
+  // Pass 2: each breakable component on its incoming light.
+  for (int k = 0; k < 4; ++k) {
+    const ComponentId comp = kBreakable[k];
+    const int b = k + 1;
+    out.radiance[b].assign(n, rad::Color{});
+    out.sampled[b].assign(n, 0);
+    // A component no cell's material has costs nothing.
+    bool present = false;
+    for (size_t i = 0; i < n && !present; ++i) {
+      const rad::Color& co = cells[i].coefficient[index(comp)];
+      present = cells[i].primary && (co[0] > 0.f || co[1] > 0.f || co[2] > 0.f);
+    }
+    if (!present) continue;
+
+    rad::LargeBuffer<rad::Color> exact(n);  // the radiance of the cells this pass traced
+    const BufferSampling& s = options.sampling[b];
+    AdaptiveResult r = adaptiveSample(w, h, s.spacing, s.threshold, [&](int x, int row) {
+      const size_t i = static_cast<size_t>(row) * w + x;
+      const Cell& c = cells[i];
+      const rad::Color& coef = c.coefficient[index(comp)];
+      if (!c.primary || (coef[0] <= 0.f && coef[1] <= 0.f && coef[2] <= 0.f)) return rad::Color{};
+      const rad::Color radiance = tracer.shadeComponents(*c.primary, componentBit(comp)).radiance.radiance[index(comp)];
+      exact[i] = radiance;
+      return divideChannels(radiance, coef);
+    });
+    tbb::parallel_for(size_t{0}, n, [&](size_t i) {
+      out.radiance[b][i] = r.sampled[i] ? exact[i] : multiplyChannels(r.value[i], cells[i].coefficient[index(comp)]);
+    });
+    out.samples[b] = r.sampleCount();
+    out.sampled[b] = std::move(r.sampled);
+  }
+
+  // The composite, summed in the tracer's component order (see Components::total()).
+  out.composite.resize(n);
+  tbb::parallel_for(size_t{0}, n, [&](size_t i) {
+    rad::Color sum;
+    for (int b = 0; b < kBufferCount; ++b) sum += out.radiance[b][i];
+    out.composite[i] = sum;
+  });
+  return out;
+}
+
+}  // namespace engine

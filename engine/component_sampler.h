@@ -1,0 +1,58 @@
+#pragma once
+// Component-based adaptive sampling (the paper's §3.4, capict).
+//
+// Pass 0 traces one primary ray per grid cell and keeps its first hit: the
+// hit records are what the component rays start from, and they give every
+// cell its own material coefficients for compositing (cheap: one ray a cell).
+// Pass 1 samples the direct pass (direct light, emission, mirror reflection,
+// glass transmission: the non-breakable components) adaptively, as apict does.
+// Pass 2 samples each breakable component (indirect diffuse, indirect
+// specular, indirect glossy, glass reflection) adaptively with its own
+// spacing and threshold, on the component's incoming light, i.e. its radiance
+// divided by the cell's material coefficient: interpolated light multiplied
+// by each cell's own coefficient keeps colour edges sharp (Fig. 4b). Cells a
+// pass traced keep their exact radiance, so with every spacing 1 the
+// composite equals tpict's picture bit for bit.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "engine/image_render.h"
+#include "engine/tracer.h"
+#include "rad/color.h"
+#include "rad/large_buffer.h"
+
+namespace engine {
+
+// The buffers capict writes, in compositing order.
+enum class BufferId : int { direct, indirect_diffuse, indirect_specular, indirect_glossy, glass_reflection, count };
+inline constexpr int kBufferCount = static_cast<int>(BufferId::count);
+const char* bufferName(BufferId id);  // "direct", "indirect_diffuse", ...
+
+struct BufferSampling {
+  int spacing = 4;         // cells between traced corners
+  double threshold = 0.05; // relative difference that forces sampling (-pt's sense)
+};
+
+struct ComponentSamplerOptions {
+  // Per buffer; the direct pass takes -ps/-pt.
+  std::array<BufferSampling, kBufferCount> sampling{};
+};
+
+// The documented defaults: the direct pass as rpict's -ps 4 -pt .05; indirect
+// diffuse light is smooth, so it is sampled twice as sparsely; the sharp
+// components keep the direct pass's spacing.
+ComponentSamplerOptions defaultComponentSampling();
+
+struct ComponentBuffers {
+  int width = 0, height = 0;
+  std::array<rad::LargeBuffer<rad::Color>, kBufferCount> radiance;  // row 0 at the top
+  std::array<std::vector<std::uint8_t>, kBufferCount> sampled;      // 1 where the pass traced the cell
+  std::array<std::size_t, kBufferCount> samples{};                  // cells traced per buffer
+  rad::LargeBuffer<rad::Color> composite;                           // sum of the buffers in order
+};
+
+ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
+                                  const ComponentSamplerOptions& options);
+
+}  // namespace engine

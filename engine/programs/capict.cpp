@@ -1,0 +1,136 @@
+// capict: component-based adaptive sampling (the paper's §3.4). Each material
+// component gets its own buffer, adaptive spacing and threshold; the composite
+// goes to stdout like rpict's picture, the buffers optionally to files.
+// Usage: capict [rpict options] [capict options] scene.rad ... > picture.hdr
+//
+// capict options (also listed by -defaults):
+//   -ps N -pt f      the direct pass (direct light, emission, mirror, glass transmission)
+//   -psa N -pta f    indirect diffuse light      (default 8, .05)
+//   -pss N -pts f    indirect specular light     (default 4, .05)
+//   -psg N -ptg f    indirect glossy light       (default 4, .05)
+//   -psr N -ptr f    glass reflection            (default 4, .05)
+//   -oc prefix       each buffer as prefix_NAME.hdr (they sum to the composite)
+//   -oe file.exr     one EXR: composite, a layer per buffer, samples.NAME maps
+//   -om prefix       sample maps prefix_NAME_samples.hdr: 1 where traced, 0 where interpolated
+#include <cstring>
+#include <string>
+
+#include "engine/component_sampler.h"
+#include "engine/picture_output.h"
+#include "engine/render_session.h"
+#include "rad/byte_io.h"
+#include "rad/error.h"
+#include "rad/exr.h"
+#include "rad/picture.h"
+
+namespace {
+
+struct CapictOptions {
+  engine::ComponentSamplerOptions sampling = engine::defaultComponentSampling();
+  std::string components_prefix, exr_path, sample_maps_prefix;
+};
+
+void addCapictOptions(rad::OptionParser& p, CapictOptions& o) {
+  struct Named {
+    const char* spacing;
+    const char* threshold;
+    engine::BufferId id;
+    const char* what;
+  };
+  for (const Named& n : {Named{"-psa", "-pta", engine::BufferId::indirect_diffuse, "indirect diffuse"},
+                         Named{"-pss", "-pts", engine::BufferId::indirect_specular, "indirect specular"},
+                         Named{"-psg", "-ptg", engine::BufferId::indirect_glossy, "indirect glossy"},
+                         Named{"-psr", "-ptr", engine::BufferId::glass_reflection, "glass reflection"}}) {
+    engine::BufferSampling& s = o.sampling.sampling[static_cast<int>(n.id)];
+    p.addInt(n.spacing, &s.spacing, std::string(n.what) + " sample spacing");
+    p.addReal(n.threshold, &s.threshold, std::string(n.what) + " sample threshold");
+  }
+  p.addString("-oc", &o.components_prefix, "");
+  p.addString("-oe", &o.exr_path, "");
+  p.addString("-om", &o.sample_maps_prefix, "");
+}
+
+std::vector<uint8_t> pictureBytes(const rad::Header& header, int w, int h,
+                                  const rad::LargeBuffer<rad::Color>& pixels) {
+  rad::Picture pic;
+  pic.width = w, pic.height = h;
+  pic.pixels = pixels;
+  return rad::encodePicture(pic, header);
+}
+
+constexpr const char* kUsage =
+    "capict: component-based adaptive sampling.\n"
+    "usage: capict [rpict options] [capict options] scene.rad ... > picture.hdr\n"
+    "Pass 1 samples the direct pass (direct light, emission, mirror reflection, glass\n"
+    "transmission) adaptively with -ps/-pt; pass 2 samples each breakable component\n"
+    "on its incoming light with its own spacing and threshold, and multiplies by each\n"
+    "cell's own material coefficient. Every spacing 1 gives tpict's picture.\n"
+    "  -psa N -pta f   indirect diffuse   (default 8, .05)\n"
+    "  -pss N -pts f   indirect specular  (default 4, .05)\n"
+    "  -psg N -ptg f   indirect glossy    (default 4, .05)\n"
+    "  -psr N -ptr f   glass reflection   (default 4, .05)\n"
+    "  -oc prefix      write each buffer as prefix_NAME.hdr (they sum to the composite)\n"
+    "  -oe file.exr    write one EXR: composite, one layer per buffer, samples.NAME maps\n"
+    "  -om prefix      write sample maps prefix_NAME_samples.hdr (1 traced, 0 interpolated)\n"
+    "Buffers: direct, indirect_diffuse, indirect_specular, indirect_glossy, glass_reflection.\n"
+    "capict -defaults lists every option with its value; -n N sets the thread count.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return engine::runRenderer(argc, argv, kUsage, [](const std::vector<std::string>& args) {
+    CapictOptions opts;
+    engine::RenderSession session(args, [&](rad::OptionParser& p) { addCapictOptions(p, opts); });
+    if (session.answerInfoRequest()) return 0;
+    const engine::PictureOptions& pic = session.command().picture;
+    opts.sampling.sampling[static_cast<int>(engine::BufferId::direct)] = {pic.sample_spacing, pic.sample_threshold};
+    for (const auto& s : opts.sampling.sampling)
+      if (s.spacing < 1) throw rad::FormatError("sample spacings must be at least 1");
+    session.prepare();
+
+    const engine::ImageSetup& image = session.image();
+    const engine::ComponentBuffers buffers = engine::sampleComponents(session.tracer(), image, opts.sampling);
+
+    // The component files first, each complete or not at all.
+    const rad::Header header = session.outputHeader();
+    if (!opts.components_prefix.empty() || !opts.sample_maps_prefix.empty()) {
+      for (int b = 0; b < engine::kBufferCount; ++b) {
+        const char* name = engine::bufferName(static_cast<engine::BufferId>(b));
+        rad::Header h = header;
+        h.lines.insert(h.lines.end() - 1, std::string("CAPICT_BUFFER= ") + name);
+        if (!opts.components_prefix.empty())
+          rad::writeFileAtomically(opts.components_prefix + "_" + name + ".hdr",
+                                   pictureBytes(h, image.xres, image.yres, buffers.radiance[b]));
+        if (!opts.sample_maps_prefix.empty()) {
+          rad::LargeBuffer<rad::Color> map(buffers.sampled[b].size());
+          for (size_t i = 0; i < map.size(); ++i) {
+            const float v = buffers.sampled[b][i] ? 1.f : 0.f;
+            map[i] = rad::Color(v, v, v);
+          }
+          rad::writeFileAtomically(opts.sample_maps_prefix + "_" + name + "_samples.hdr",
+                                   pictureBytes(h, image.xres, image.yres, map));
+        }
+      }
+    }
+    if (!opts.exr_path.empty()) {
+      std::vector<rad::ExrLayer> layers{{"", buffers.composite}};
+      for (int b = 0; b < engine::kBufferCount; ++b)
+        layers.push_back({engine::bufferName(static_cast<engine::BufferId>(b)), buffers.radiance[b]});
+      std::vector<std::vector<float>> maps(engine::kBufferCount);
+      std::vector<std::string> names(engine::kBufferCount);
+      std::vector<rad::ExrChannel> channels;
+      for (int b = 0; b < engine::kBufferCount; ++b) {
+        names[b] = std::string("samples.") + engine::bufferName(static_cast<engine::BufferId>(b));
+        maps[b].assign(buffers.sampled[b].begin(), buffers.sampled[b].end());
+        channels.push_back({names[b], maps[b]});
+      }
+      rad::writeExrFile(opts.exr_path, image.xres, image.yres, layers, channels);
+    }
+
+    session.writePicture([&](int begin, int end, rad::Color* out) {
+      std::memcpy(out, buffers.composite.data() + static_cast<size_t>(begin) * image.xres,
+                  sizeof(rad::Color) * static_cast<size_t>(end - begin) * image.xres);
+    });
+    return 0;
+  });
+}

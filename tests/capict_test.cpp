@@ -1,0 +1,160 @@
+// capict's guarantees, end to end through the built programs:
+//  - every spacing 1 gives tpict's picture for the same seed, byte for byte;
+//  - on a scene with no breakable material it gives apict's picture;
+//  - its buffers are valid pictures that sum to the composite (exactly in the
+//    float EXR, to RGBE precision in the .hdr files);
+//  - the same picture whatever the thread count.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "rad/exr.h"
+#include "rad/picture.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kBuffers[] = {"direct", "indirect_diffuse", "indirect_specular", "indirect_glossy",
+                          "glass_reflection"};
+
+class Capict : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("capict_test_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    // Polished plastic (pure specular), glossy metal, a mirror, glass: every component.
+    write("room.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void plastic red 0 0 5 .7 .1 .1 .05 0
+void metal steel 0 0 5 .8 .8 .8 .9 .08
+void mirror chrome 0 0 3 .9 .9 .9
+void glass pane 0 0 3 .9 .9 .9
+void light panel 0 0 3 20 20 20
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+red sphere ball 0 0 4 1.3 2 .6 .5
+chrome sphere chromeball 0 0 4 2.8 2.6 .5 .4
+pane sphere glassball 0 0 4 2.2 1.4 .4 .3
+steel polygon plate 0 0 12 2.5 1.5 .01  3.5 1.5 .01  3.5 2.5 .01  2.5 2.5 .01
+)");
+    // Only emitters and a mirror: no breakable component anywhere.
+    write("lights.rad", R"(void light dim 0 0 3 .5 .4 .3
+void light bright 0 0 3 30 30 30
+void mirror chrome 0 0 3 .9 .9 .9
+!genbox dim room 4 4 3 -i
+bright sphere bulb 0 0 4 2 3 2 .3
+chrome sphere ball 0 0 4 1.6 2 1 .6
+)");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
+  // Runs a renderer in the scratch folder; returns the picture it wrote.
+  rad::Picture render(const std::string& program, const std::string& options,
+                      const std::string& scene = "room.rad") {
+    const fs::path out = dir_ / ("out_" + std::to_string(count_++) + ".hdr");
+    const std::string cmd = "cd '" + dir_.string() + "' && '" + std::string(RENDER_BIN) + "/" +
+                            program + "' -vp 2 .2 1.5 -vd 0 1 -.1 -vh 70 -vv 55 -x 72 -y 56 " +
+                            options + " " + scene + " > '" + out.string() + "'";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return rad::readPictureFile(out.string());
+  }
+
+  fs::path dir_;
+  int count_ = 0;
+};
+
+std::vector<rad::Rgbe> bytes(const rad::Picture& p) {
+  std::vector<rad::Rgbe> b;
+  for (const auto& c : p.pixels) b.push_back(rad::encodeRgbe(c));
+  return b;
+}
+
+TEST_F(Capict, EverySpacingOneEqualsTpict) {
+  const rad::Picture t = render("tpict", "");
+  const rad::Picture c = render("capict", "-ps 1 -psa 1 -pss 1 -psg 1 -psr 1");
+  ASSERT_EQ(t.pixels.size(), c.pixels.size());
+  EXPECT_TRUE(bytes(t) == bytes(c));
+}
+
+TEST_F(Capict, NoBreakableMaterialEqualsApict) {
+  const rad::Picture a = render("apict", "-ps 6 -pt .1", "lights.rad");
+  const rad::Picture c = render("capict", "-ps 6 -pt .1", "lights.rad");
+  ASSERT_EQ(a.pixels.size(), c.pixels.size());
+  EXPECT_TRUE(bytes(a) == bytes(c));
+  // And adaptive sampling did interpolate (the test would be void otherwise).
+  const rad::Picture t = render("tpict", "", "lights.rad");
+  EXPECT_FALSE(bytes(t) == bytes(c));
+}
+
+TEST_F(Capict, BuffersSumToTheComposite) {
+  const rad::Picture c = render("capict", "-oc parts -oe all.exr -om map");
+  // The EXR holds floats: its composite is the sum of its layers exactly.
+  const rad::ExrImage composite = rad::readExrFile((dir_ / "all.exr").string());
+  std::vector<rad::ExrImage> layers;
+  for (const char* b : kBuffers) layers.push_back(rad::readExrFile((dir_ / "all.exr").string(), b));
+  double energy = 0;
+  for (size_t i = 0; i < composite.pixels.size(); ++i) {
+    rad::Color sum;
+    for (const auto& l : layers) sum += l.pixels[i];
+    ASSERT_EQ(sum, composite.pixels[i]) << i;
+    energy += sum[1];
+  }
+  EXPECT_GT(energy, 0.0);
+  // The .hdr buffers are pictures in their own right, and sum to the output
+  // within RGBE precision (each is rounded separately).
+  std::vector<rad::Picture> parts;
+  for (const char* b : kBuffers) parts.push_back(rad::readPictureFile((dir_ / ("parts_" + std::string(b) + ".hdr")).string()));
+  // RGBE keeps 8 bits of mantissa for the largest channel of each pixel, so
+  // each picture may be off by one step of its own largest channel.
+  auto step = [](const rad::Color& p) { return std::max({p[0], p[1], p[2]}) / 128.f; };
+  for (size_t i = 0; i < c.pixels.size(); ++i) {
+    rad::Color sum;
+    float tolerance = step(c.pixels[i]);
+    for (const auto& p : parts) {
+      sum += p.pixels[i];
+      tolerance += step(p.pixels[i]);
+    }
+    for (int k = 0; k < 3; ++k) ASSERT_NEAR(sum[k], c.pixels[i][k], tolerance + 1e-6) << i;
+  }
+  // Every component is present in this scene, and the sample maps say which
+  // cells were traced: some, not all, for the adaptive buffers.
+  for (const char* b : kBuffers) {
+    const rad::Picture m = rad::readPictureFile((dir_ / ("map_" + std::string(b) + "_samples.hdr")).string());
+    size_t traced = 0;
+    for (const auto& p : m.pixels) traced += p[0] > 0.5f;
+    EXPECT_GT(traced, 0u) << b;
+    EXPECT_LT(traced, m.pixels.size()) << b;
+  }
+  double glass = 0;
+  for (const auto& p : parts[4].pixels) glass += p[1];
+  EXPECT_GT(glass, 0.0) << "glass reflection buffer is empty";
+}
+
+TEST_F(Capict, SameWhateverTheThreadCount) {
+  const rad::Picture one = render("capict", "-n 1");
+  const rad::Picture two = render("capict", "-n 2");
+  EXPECT_TRUE(bytes(one) == bytes(two));
+}
+
+TEST_F(Capict, BadOptionsAreRefused) {
+  const std::string base = "cd '" + dir_.string() + "' && '" + std::string(RENDER_BIN) + "/capict' ";
+  EXPECT_NE(std::system((base + "-psa 0 room.rad > o1 2> e1").c_str()), 0);
+  EXPECT_NE(std::system((base + "-pta x room.rad > o2 2> e2").c_str()), 0);
+  EXPECT_EQ(fs::file_size(dir_ / "o1"), 0u);
+  EXPECT_EQ(fs::file_size(dir_ / "o2"), 0u);
+  std::ifstream e2(dir_ / "e2");
+  std::string msg((std::istreambuf_iterator<char>(e2)), {});
+  EXPECT_NE(msg.find("command line error at '-pta'"), std::string::npos) << msg;
+}
+
+}  // namespace
