@@ -13,7 +13,7 @@ second tpict with other random numbers (-u+), and writes:
   OUT/figures.json every figure
   OUT/NAME_RENDERER.hdr, OUT/NAME_RENDERER_vdp.png  pictures and VDP maps
 
-  bench/paper_tables.py [--quick] [--out DIR] [--scenes a,b] [--threads N]
+  bench/paper_tables.py [--quick] [--size N] [--out DIR] [--scenes a,b] [--threads N]
 
 --quick renders 64x64-pixel outputs (a CI smoke test: not timed seriously,
 but the tables must come out with sane values). Nothing is faked: a renderer
@@ -75,8 +75,9 @@ def main():
     ap.add_argument("--scenes", default=",".join(c[0] for c in CASES))
     ap.add_argument("--threads", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"))
+    ap.add_argument("--size", type=int, default=0, help="output pixels across (default 512, --quick 64)")
     a = ap.parse_args()
-    size = 64 if a.quick else 512
+    size = a.size or (64 if a.quick else 512)
     os.makedirs(a.out, exist_ok=True)
     wanted = set(a.scenes.split(","))
     built = [r for r in RENDERERS if os.access(os.path.join(ROOT, "build", "engine", "programs", r), os.X_OK)]
@@ -88,7 +89,8 @@ def main():
             continue
         scene_dir = os.path.join(a.shared, "scenes", folder)
         if not os.path.isdir(scene_dir):
-            raise SystemExit("paper_tables: no scene folder " + scene_dir)
+            print("paper_tables: no scene folder %s: skipped" % scene_dir)
+            sys.exit(77)
         entry = {"options": " ".join(opts), "cells_per_pixel": cells, "rows": {}}
         for r in built + ["tpict2"]:
             binary = os.path.join(ROOT, "build", "engine", "programs", "tpict" if r == "tpict2" else r)

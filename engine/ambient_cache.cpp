@@ -202,6 +202,10 @@ double AmbientCache::sumNode(const Node& node, const Vec3& corner, double size, 
   const double aa2 = ctx.accuracy * ctx.accuracy, max_angle2 = ctx.max_angle * ctx.max_angle;
   for (const Entry* e = node.head.load(std::memory_order_acquire); e; e = e->next) {
     const AmbientRecord& r = e->record;
+    // Cheapest test first: with r0 <= r1, delta_t^2 >= |P - Pi|^2 / r1^2, so a
+    // record farther than aa*r1 fails the distance test below anyway.
+    const Vec3 offset = ctx.p - r.position();
+    if (offset.squaredNorm() >= aa2 * r.radius_world[1] * r.radius_world[1]) continue;
     // Level rule: records from shallower calculations always, from the same
     // depth only if computed for a ray at least about as important.
     if (r.level > ctx.depth || (r.level == ctx.depth && r.weight < 0.9 * ctx.weight)) continue;
@@ -210,7 +214,6 @@ double AmbientCache::sumNode(const Node& node, const Vec3& corner, double size, 
     if (cos_n <= 0.0) continue;
     const double delta_r2 = std::max(0.0, 2.0 - 2.0 * cos_n);  // ≈ angle², radians² (cos_n may round above 1)
     if (delta_r2 >= max_angle2) continue;
-    const Vec3 offset = ctx.p - r.position();
     const double above = offset.dot(n);
     if (above < -ctx.min_radius * ctx.accuracy) continue;  // P behind the record's tangent plane
     double t = above / r.radius_world[0];

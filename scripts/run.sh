@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: sets everything up and renders examples/cornell to
-# out/cornell.hdr (rpict's pipeline habits: tpict at 2x2 samples per pixel,
+# out/cornell.hdr (rpict's pipeline habits: tpict at -ab 2, 2x2 samples per pixel,
 # reduced with pfilt) and a PNG preview out/cornell.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +10,7 @@ cmake --build build -j"$(nproc 2>/dev/null || echo 2)"
 mkdir -p out
 here=$(pwd)
 (cd examples/cornell &&
-  "$here/build/engine/programs/tpict" -vf cornell.vf -x 1024 -y 1024 -ab 0 -av .02 .02 .02 -t 10 cornell.rad) |
+  "$here/build/engine/programs/tpict" -vf cornell.vf -x 1024 -y 1024 -ab 2 -t 10 cornell.rad) |
   build/pfilt/pfilt -x /2 -y /2 -r .6 > out/cornell.hdr
 build/rad/programs/ra_png out/cornell.hdr out/cornell.png
 build/rad/programs/getinfo -d out/cornell.hdr
