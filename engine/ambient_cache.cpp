@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <numbers>
 
 namespace engine {
@@ -88,15 +89,85 @@ bool extrapolateAmbient(const AmbientRecord& rec, const Vec3& p_world, const Vec
   return usable;
 }
 
-struct AmbientCache::Entry {
-  AmbientRecord record;
-  const Entry* next = nullptr;
+// A node's records live in chunks: small append-only arrays, newest chunk
+// first. Each slot keeps the fields of the cheap first tests (position, the
+// squared reach aa*r1 in doubles, level and weight) inline in the chunk,
+// apart from the full record, so a lookup scans a compact array instead of
+// chasing a list of whole records. A writer claims a slot by fetch_add,
+// fills it and publishes it by a release store of its `ready` flag; readers
+// skip slots not yet ready. Chunks are pushed by one compare-and-swap and
+// never change their `older` link.
+struct AmbientCache::Chunk {
+  struct Slot {
+    double x = 0, y = 0, z = 0;
+    double reach2 = 0;  // (aa^2 * r1) * r1, as the distance test computes it
+    int level = 0;
+    float weight = 0.f;
+    std::atomic<bool> ready{false};
+  };
+  static Chunk* make(int cap, const Chunk* older) {
+    static_assert(sizeof(Chunk) % alignof(Slot) == 0, "slots follow the header");
+    void* mem = ::operator new(sizeof(Chunk) + cap * sizeof(Slot));
+    Chunk* c = new (mem) Chunk(cap, older);
+    for (int i = 0; i < cap; ++i) new (&c->slots()[i]) Slot();
+    return c;
+  }
+  static void destroy(const Chunk* c) {
+    for (int i = 0; i < c->capacity; ++i) c->slots()[i].~Slot();
+    c->~Chunk();
+    ::operator delete(const_cast<Chunk*>(c));
+  }
+  Slot* slots() { return reinterpret_cast<Slot*>(this + 1); }
+  const Slot* slots() const { return reinterpret_cast<const Slot*>(this + 1); }
+  std::size_t bytes() const { return sizeof(Chunk) + capacity * (sizeof(Slot) + sizeof(AmbientRecord)); }
+  void fill(int i, const Slot& hot, const AmbientRecord& record, std::memory_order order) {
+    Slot& s = slots()[i];
+    s.x = hot.x, s.y = hot.y, s.z = hot.z, s.reach2 = hot.reach2, s.level = hot.level, s.weight = hot.weight;
+    records[i] = record;
+    s.ready.store(true, order);
+  }
+
+  const int capacity;
+  const Chunk* const older;
+  std::atomic<int> claimed{0};  // may run past capacity when writers race for the last slot
+  AmbientRecord* const records;
+
+ private:
+  Chunk(int cap, const Chunk* older_chunk) : capacity(cap), older(older_chunk), records(new AmbientRecord[cap]) {}
+  ~Chunk() { delete[] records; }
 };
 
 struct AmbientCache::Node {
-  std::atomic<Node*> kids{nullptr};           // a block of 8, published once
-  std::atomic<const Entry*> head{nullptr};    // push-front list of immutable entries
+  std::atomic<Node*> kids{nullptr};          // a block of 8, published once
+  std::atomic<Chunk*> chunks{nullptr};       // newest chunk first
+  // How far beyond this node's cube any record of its subtree can reach
+  // (an upper bound on aa*r1 plus the record's distance outside the cube);
+  // negative while the subtree is empty. Only grows. A lookup farther than
+  // this from the cube skips the subtree: every record there would fail the
+  // distance test, so the sums are unchanged.
+  std::atomic<double> reach{-1.0};
 };
+
+namespace {
+
+void raiseReach(std::atomic<double>& reach, double value) {
+  double old = reach.load(std::memory_order_relaxed);
+  while (old < value && !reach.compare_exchange_weak(old, value, std::memory_order_release, std::memory_order_relaxed)) {
+  }
+}
+
+// Distance from p to the cube [corner, corner + size]^3 (0 inside).
+double cubeDistance(const Vec3& p, const Vec3& corner, double size) {
+  double d2 = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double below = corner[a] - p[a], above = p[a] - (corner[a] + size);
+    const double out = std::max(0.0, std::max(below, above));
+    d2 += out * out;
+  }
+  return std::sqrt(d2);
+}
+
+}  // namespace
 
 struct LookupContext {
   Vec3 p, side_normal, shading_normal;
@@ -106,6 +177,10 @@ struct LookupContext {
   double accuracy;
   double min_radius;
 };
+
+namespace {
+constexpr int kFirstChunk = 2, kMaxChunk = 64;  // capacities double from 2 up to 64
+}  // namespace
 
 AmbientCache::AmbientCache(const Vec3& cube_min_world, double cube_size_world, double accuracy,
                            double min_radius_world)
@@ -119,10 +194,10 @@ AmbientCache::~AmbientCache() {
   // No other thread may use the cache now: a plain recursive teardown.
   struct Free {
     static void node(Node& n) {
-      for (const Entry* e = n.head.load(std::memory_order_relaxed); e;) {
-        const Entry* next = e->next;
-        delete e;
-        e = next;
+      for (const Chunk* c = n.chunks.load(std::memory_order_relaxed); c;) {
+        const Chunk* older = c->older;
+        Chunk::destroy(c);
+        c = older;
       }
       if (Node* kids = n.kids.load(std::memory_order_relaxed)) {
         for (int i = 0; i < 8; ++i) node(kids[i]);
@@ -135,13 +210,17 @@ AmbientCache::~AmbientCache() {
 }
 
 void AmbientCache::insert(const AmbientRecord& record) {
-  auto* entry = new Entry{record, nullptr};
   // Descend while a child cube still holds the record's whole reuse region
   // (Radiance's avinsert: node size/2 > r1 × aa), creating nodes as needed.
   Node* node = root_;
   Vec3 corner = cube_min_world_;
   double size = cube_size_world_;
   const Vec3 pos = record.position();
+  const double aa2 = accuracy_ * accuracy_;
+  const double reach2 = aa2 * record.radius_world[1] * record.radius_world[1];
+  // Margins cover rounding in the reach and in the lookup's cube distances.
+  const double reach = std::sqrt(reach2) * (1.0 + 1e-9) + 1e-9 * cube_size_world_;
+  raiseReach(root_->reach, reach + cubeDistance(pos, corner, size));
   while (size * 0.5 > record.radius_world[1] * accuracy_) {
     Node* kids = node->kids.load(std::memory_order_acquire);
     if (!kids) {
@@ -161,11 +240,31 @@ void AmbientCache::insert(const AmbientRecord& record) {
         branch |= 1 << i;
       }
     node = &kids[branch];
+    raiseReach(node->reach, reach + cubeDistance(pos, corner, size));
   }
-  const Entry* head = node->head.load(std::memory_order_relaxed);
-  do {
-    entry->next = head;
-  } while (!node->head.compare_exchange_weak(head, entry, std::memory_order_release, std::memory_order_relaxed));
+  Chunk::Slot hot;
+  hot.x = pos.x(), hot.y = pos.y(), hot.z = pos.z(), hot.reach2 = reach2;
+  hot.level = record.level, hot.weight = record.weight;
+  Chunk* chunk = node->chunks.load(std::memory_order_acquire);
+  for (;;) {
+    if (chunk) {
+      const int slot = chunk->claimed.fetch_add(1, std::memory_order_relaxed);
+      if (slot < chunk->capacity) {
+        chunk->fill(slot, hot, record, std::memory_order_release);
+        break;
+      }
+    }
+    // Full (or none yet): push a fresh chunk holding the record in slot 0.
+    const int cap = chunk ? std::min(kMaxChunk, 2 * chunk->capacity) : kFirstChunk;
+    Chunk* fresh = Chunk::make(cap, chunk);
+    fresh->claimed.store(1, std::memory_order_relaxed);
+    fresh->fill(0, hot, record, std::memory_order_relaxed);
+    if (node->chunks.compare_exchange_strong(chunk, fresh, std::memory_order_acq_rel, std::memory_order_acquire)) {
+      chunk_bytes_.fetch_add(fresh->bytes(), std::memory_order_relaxed);
+      break;
+    }
+    Chunk::destroy(fresh);  // another writer pushed first; `chunk` now holds its chunk
+  }
   records_.fetch_add(1, std::memory_order_relaxed);
 }
 
@@ -186,56 +285,68 @@ double AmbientCache::sumNode(const Node& node, const Vec3& corner, double size, 
   if (const Node* kids = node.kids.load(std::memory_order_acquire)) {
     // Children first, each searched when P lies in its cube grown by one
     // child size on every side (records reach at most half a node beyond).
+    // Children out of reach of all their records are skipped (Node::reach).
     const double half = size * 0.5;
     for (int i = 0; i < 8; ++i) {
+      const double reach = kids[i].reach.load(std::memory_order_acquire);
+      if (reach < 0.0) continue;  // empty subtree
       Vec3 child = corner;
       bool inside = true;
+      double out2 = 0.0;
       for (int a = 0; a < 3 && inside; ++a) {
         if (i & (1 << a)) child[a] += half;
         inside = ctx.p[a] >= child[a] - half && ctx.p[a] <= child[a] + 2.0 * half;
+        const double out = std::max(0.0, std::max(child[a] - ctx.p[a], ctx.p[a] - (child[a] + half)));
+        out2 += out * out;
       }
-      if (inside) wsum += sumNode(kids[i], child, half, ctx, sum);
+      if (inside && out2 <= reach * reach) wsum += sumNode(kids[i], child, half, ctx, sum);
     }
     // Finer records suffice: skip this node's coarse ones (as Radiance).
     if (wsum >= 0.05 && half * ctx.accuracy > ctx.min_radius) return wsum;
   }
   const double aa2 = ctx.accuracy * ctx.accuracy, max_angle2 = ctx.max_angle * ctx.max_angle;
-  for (const Entry* e = node.head.load(std::memory_order_acquire); e; e = e->next) {
-    const AmbientRecord& r = e->record;
-    // Cheapest test first: with r0 <= r1, delta_t^2 >= |P - Pi|^2 / r1^2, so a
-    // record farther than aa*r1 fails the distance test below anyway.
-    const Vec3 offset = ctx.p - r.position();
-    if (offset.squaredNorm() >= aa2 * r.radius_world[1] * r.radius_world[1]) continue;
-    // Level rule: records from shallower calculations always, from the same
-    // depth only if computed for a ray at least about as important.
-    if (r.level > ctx.depth || (r.level == ctx.depth && r.weight < 0.9 * ctx.weight)) continue;
-    const Vec3 n = r.normal.cast<double>();
-    const double cos_n = ctx.side_normal.dot(n);
-    if (cos_n <= 0.0) continue;
-    const double delta_r2 = std::max(0.0, 2.0 - 2.0 * cos_n);  // ≈ angle², radians² (cos_n may round above 1)
-    if (delta_r2 >= max_angle2) continue;
-    const double above = offset.dot(n);
-    if (above < -ctx.min_radius * ctx.accuracy) continue;  // P behind the record's tangent plane
-    double t = above / r.radius_world[0];
-    double delta_t2 = t * t;
-    if (delta_t2 >= aa2) continue;
-    t = offset.dot(r.u_axis.cast<double>()) / r.radius_world[0];
-    delta_t2 += t * t;
-    t = offset.dot(r.v_axis.cast<double>()) / r.radius_world[1];
-    delta_t2 += t * t;
-    if (delta_t2 >= aa2) continue;
-    rad::Color value;
-    if (!extrapolateAmbient(r, ctx.p, ctx.shading_normal, value)) continue;
-    const double w = (1.0 - std::sqrt(delta_r2) / ctx.max_angle) * (1.0 - std::sqrt(delta_t2) / ctx.accuracy);
-    sum += value * static_cast<float>(w);
-    wsum += w;
+  // Newest first, as a push-front list would give them.
+  for (const Chunk* c = node.chunks.load(std::memory_order_acquire); c; c = c->older) {
+    const Chunk::Slot* slots = c->slots();
+    for (int i = std::min(c->claimed.load(std::memory_order_acquire), c->capacity) - 1; i >= 0; --i) {
+      const Chunk::Slot& h = slots[i];
+      if (!h.ready.load(std::memory_order_acquire)) continue;  // being written
+      // Cheapest test first: with r0 <= r1, delta_t^2 >= |P - Pi|^2 / r1^2, so a
+      // record farther than aa*r1 fails the distance test below anyway.
+      const Vec3 offset(ctx.p.x() - h.x, ctx.p.y() - h.y, ctx.p.z() - h.z);
+      if (offset.squaredNorm() >= h.reach2) continue;
+      // Level rule: records from shallower calculations always, from the same
+      // depth only if computed for a ray at least about as important.
+      if (h.level > ctx.depth || (h.level == ctx.depth && h.weight < 0.9 * ctx.weight)) continue;
+      const AmbientRecord& r = c->records[i];
+      const Vec3 n = r.normal.cast<double>();
+      const double cos_n = ctx.side_normal.dot(n);
+      if (cos_n <= 0.0) continue;
+      const double delta_r2 = std::max(0.0, 2.0 - 2.0 * cos_n);  // ≈ angle², radians² (cos_n may round above 1)
+      if (delta_r2 >= max_angle2) continue;
+      const double above = offset.dot(n);
+      if (above < -ctx.min_radius * ctx.accuracy) continue;  // P behind the record's tangent plane
+      double t = above / r.radius_world[0];
+      double delta_t2 = t * t;
+      if (delta_t2 >= aa2) continue;
+      t = offset.dot(r.u_axis.cast<double>()) / r.radius_world[0];
+      delta_t2 += t * t;
+      t = offset.dot(r.v_axis.cast<double>()) / r.radius_world[1];
+      delta_t2 += t * t;
+      if (delta_t2 >= aa2) continue;
+      rad::Color value;
+      if (!extrapolateAmbient(r, ctx.p, ctx.shading_normal, value)) continue;
+      const double w = (1.0 - std::sqrt(delta_r2) / ctx.max_angle) * (1.0 - std::sqrt(delta_t2) / ctx.accuracy);
+      sum += value * static_cast<float>(w);
+      wsum += w;
+    }
   }
   return wsum;
 }
 
 std::size_t AmbientCache::memoryBytes() const {
   return sizeof(*this) + sizeof(Node) * (1 + 8 * node_blocks_.load(std::memory_order_relaxed)) +
-         sizeof(Entry) * records_.load(std::memory_order_relaxed);
+         chunk_bytes_.load(std::memory_order_relaxed);
 }
 
 }  // namespace engine

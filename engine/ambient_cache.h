@@ -73,7 +73,7 @@ class AmbientCache {
   std::size_t memoryBytes() const;
 
  private:
-  struct Entry;
+  struct Chunk;
   struct Node;
   double sumNode(const Node& node, const Vec3& corner, double size, const struct LookupContext& ctx,
                  rad::Color& sum) const;
@@ -85,6 +85,7 @@ class AmbientCache {
   Node* root_;
   std::atomic<std::size_t> records_{0};
   std::atomic<std::size_t> node_blocks_{0};
+  std::atomic<std::size_t> chunk_bytes_{0};
 };
 
 }  // namespace engine

@@ -109,7 +109,6 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
   if (unsupported.pixel_dof != 0) refuse("-pd");
   for (int i = 0; i < 3; ++i)
     if (unsupported.mist_extinction[i] != 0 || unsupported.mist_albedo[i] != 0) refuse("-me/-ma");
-  if (!ro.ambient_file.empty()) refuse("-af");
   if (ro.irradiance) refuse("-i");
   if (pic.x_max_pixels <= 0 || pic.y_max_pixels <= 0)
     throw rad::FormatError("-x and -y must be positive");

@@ -42,7 +42,8 @@ if [ "${CAPICT_NO_SANITIZE:-0}" != "1" ]; then
   echo "== sanitizer build (ASan+UBSan) and tests"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAPICT_SANITIZE=ON -DCAPICT_BENCH=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
-  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build-asan
+  # The slow conformance renders (label "slow") run in the release pass only.
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build-asan -LE slow
 fi
 
 if [ "${CAPICT_NO_FUZZ:-0}" != "1" ]; then

@@ -82,6 +82,19 @@ errors)
   expect_fail_with "not supported yet" "$TPICT" unsup.rad
   expect_fail_with "illegal horizontal view size" "$TPICT" -vh 200 room.rad
   ;;
+ambient_file)
+  # -af writes Radiance's ambient file; a second run seeded by it traces far
+  # fewer rays (counted in the -t report's last line).
+  rays() { sed -n 's/^tpict: \([0-9]*\) rays, 100.00%.*/\1/p' "$1"; }
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 48 -y 36 -ab 1 -af amb.af -t 1000 room.rad > a.hdr 2> first || fail "first -af run: $(cat first)"
+  "$GETINFO" amb.af | grep -q 'FORMAT=Radiance_ambval' || fail "ambient file header"
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 48 -y 36 -ab 1 -af amb.af -t 1000 room.rad > b.hdr 2> second || fail "second -af run"
+  r1=$(rays first) r2=$(rays second)
+  [ -n "$r1" ] && [ -n "$r2" ] || fail "no ray counts: $(cat first second)"
+  [ "$r2" -lt $((r1 / 4)) ] || fail "seeded run traced $r2 rays, the first $r1"
+  ;;
 apict)
   # apict -ps 1 traces every cell: the same picture as tpict for the same seed.
   # shellcheck disable=SC2086
