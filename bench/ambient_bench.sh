@@ -2,7 +2,7 @@
 # The ambient benchmark of issue 5: tpict at the paper's settings on the
 # three shared scenes, plus cornell without the irradiance cache, on one and
 # on two threads, with rpict's times from ../shared/reference/times.md (or
-# real rpict side by side with RPICT=1, if /work/radiance-bin is there).
+# real rpict side by side with RPICT=1, from $RADIANCE_BIN or PATH).
 # Prints wall and user time, peak memory, rays and cache size per run.
 # Usage: bench/ambient_bench.sh [build-dir]   (default: build)
 #        NOIC=0 skips the long cornell -aa 0 run; THREADS="1 2" by default.
@@ -13,7 +13,7 @@ shared=$(cd "${CAPICT_SHARED_DIR:-$here/../shared}" && pwd)
 tpict=$build/engine/programs/tpict
 pfilt=$build/pfilt/pfilt
 threads=${THREADS:-1 2}
-radiance=${RADIANCE_BIN:-/work/radiance-bin}
+radiance=${RADIANCE_BIN:-$(dirname "$(command -v rpict 2>/dev/null || echo /nonexistent/rpict)")}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
@@ -34,8 +34,10 @@ rpict_run() {  # label scene options...
   local label=$1 scene=$2; shift 2
   [ -x "$radiance/rpict" ] || return 0
   cd "$shared/scenes/$scene"
-  RAYPATH=$radiance/lib "$radiance/oconv" "$scene.rad" > "$out/$scene.oct"
-  /usr/bin/time -f "%e %U %M" -o "$out/time" env RAYPATH=$radiance/lib \
+  # The scenes' !genbox/!xform lines need Radiance's own tools on PATH, and
+  # rpict re-reads the scene after a plain oconv.
+  PATH="$radiance:$PATH" RAYPATH=.:$radiance/lib "$radiance/oconv" "$scene.rad" > "$out/$scene.oct"
+  /usr/bin/time -f "%e %U %M" -o "$out/time" env PATH="$radiance:$PATH" RAYPATH=.:$radiance/lib \
     "$radiance/rpict" -vf "$scene.vf" "$@" "$out/$scene.oct" > /dev/null 2> /dev/null
   read -r wall user kb < "$out/time"
   printf '%-22s rpict  wall %7.2f s  user %7.2f s  peak %6.1f MB\n' "$label" "$wall" "$user" \

@@ -42,9 +42,11 @@ for name in cornell corridor library; do
   t1=$(best_time "$dir" "$tpict" -n 1 -vf $name.vf $opts $name.rad)
   tr="-" ratio="-"
   if ((have_rpict)); then
-    (cd "$dir" && RAYPATH=${RAYPATH:-$rbin/lib} "$rbin/oconv" $name.rad > "$work/$name.oct")
+    # oconv runs the scenes' !genbox/!xform lines: Radiance's own must be on PATH.
+    (cd "$dir" && PATH="$rbin:$PATH" RAYPATH=${RAYPATH:-.:$rbin/lib} "$rbin/oconv" $name.rad > "$work/$name.oct")
     # shellcheck disable=SC2086
-    tr=$(RAYPATH=${RAYPATH:-$rbin/lib} best_time "$dir" "$rbin/rpict" -vf $name.vf $opts "$work/$name.oct")
+    # Like rpict after a plain oconv, this re-reads the scene files (and runs their commands).
+    tr=$(PATH="$rbin:$PATH" RAYPATH=${RAYPATH:-.:$rbin/lib} best_time "$dir" "$rbin/rpict" -vf $name.vf $opts "$work/$name.oct")
     ratio=$(awk -v a="$t1" -v b="$tr" 'BEGIN { printf "%.2f", a / b }')
   fi
   printf '| %s | %s | %s | %s | %s |\n' "$name" "$t2" "$t1" "$tr" "$ratio"
