@@ -44,9 +44,10 @@ RENDERERS = ["tpict", "apict", "capict"]
 # capict with thresholds tuned for a case, run as an extra, labelled column
 # ("capict tuned"); the plain capict column always uses the defaults. Without
 # the irradiance cache the indirect light is Monte Carlo noise of several per
-# cent per cell, which the default -pta .05 refines everywhere.
+# cent per cell, which the default thresholds refine everywhere: the tuned
+# run makes the tests noise-aware (-pn 3) and relaxes the thresholds.
 TUNED = {
-    "cornell_noic": ["-pta", "1"],
+    "cornell_noic": ["-pn", "3", "-pt", ".5", "-pta", ".5", "-ptg", ".5", "-ptr", ".5"],
 }
 
 

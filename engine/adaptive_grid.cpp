@@ -24,6 +24,15 @@ bool bigDifference(const rad::Color& a, const rad::Color& b, double threshold, c
   return false;
 }
 
+bool bigDifference(const rad::Color& a, const rad::Color& b, double threshold, const rad::Color& floor,
+                   double allowance) {
+  for (int i = 0; i < 3; ++i) {
+    const double reference = std::max(std::min(a[i], b[i]), floor[i]);
+    if (std::abs(double(a[i]) - b[i]) > threshold * reference + allowance) return true;
+  }
+  return false;
+}
+
 std::size_t AdaptiveResult::sampleCount() const {
   return static_cast<std::size_t>(std::count(sampled.begin(), sampled.end(), std::uint8_t{1}));
 }
@@ -35,14 +44,18 @@ namespace {
 // square never overwrites what a subdivided neighbour settled on a shared edge.
 class Grid {
  public:
-  Grid(int w, int h, const CellFunction& cell, const rad::Color* floor)
-      : w_(w), h_(h), cell_(cell), floor_(floor), value_(static_cast<size_t>(w) * h),
-        span_(static_cast<size_t>(w) * h, std::numeric_limits<int>::max()) {}
+  Grid(int w, int h, const CellFunction& cell, const rad::Color* floor, double noise_multiplier)
+      : w_(w), h_(h), cell_(cell), floor_(floor), noise_multiplier_(noise_multiplier),
+        value_(static_cast<size_t>(w) * h), span_(static_cast<size_t>(w) * h, std::numeric_limits<int>::max()) {
+    if (noise_multiplier_ > 0) noise_.assign(static_cast<size_t>(w) * h, 0.f);
+  }
 
   const rad::Color& sample(int x, int y) {
     const size_t i = index(x, y);
     if (span_[i] != 0) {
-      value_[i] = cell_(x, y);
+      const CellSample s = cell_(x, y);
+      value_[i] = s.value;
+      if (!noise_.empty()) noise_[i] = s.noise;
       span_[i] = 0;
     }
     return value_[i];
@@ -64,11 +77,16 @@ class Grid {
     if (dx <= 1 && dy <= 1) return;  // every cell is a corner
     const size_t i00 = index(x0, y0), i10 = index(x1, y0), i01 = index(x0, y1), i11 = index(x1, y1);
     auto differs = [&](const rad::Color& a, size_t ia, const rad::Color& b, size_t ib) {
-      if (!floor_) return bigDifference(a, b, threshold);
-      const rad::Color& fa = floor_[ia];
-      const rad::Color& fb = floor_[ib];
-      return bigDifference(a, b, threshold,
-                           rad::Color(std::min(fa[0], fb[0]), std::min(fa[1], fb[1]), std::min(fa[2], fb[2])));
+      if (!floor_ && noise_.empty()) return bigDifference(a, b, threshold);
+      rad::Color f;
+      if (floor_) {
+        const rad::Color& fa = floor_[ia];
+        const rad::Color& fb = floor_[ib];
+        f = rad::Color(std::min(fa[0], fb[0]), std::min(fa[1], fb[1]), std::min(fa[2], fb[2]));
+      }
+      if (noise_.empty()) return bigDifference(a, b, threshold, f);
+      const double na = noise_[ia], nb = noise_[ib];
+      return bigDifference(a, b, threshold, f, noise_multiplier_ * std::sqrt(na * na + nb * nb));
     };
     const bool differ = differs(c00, i00, c10, i10) || differs(c00, i00, c01, i01) || differs(c00, i00, c11, i11) ||
                         differs(c10, i10, c01, i01) || differs(c10, i10, c11, i11) || differs(c01, i01, c11, i11);
@@ -108,15 +126,17 @@ class Grid {
   int w_, h_;
   const CellFunction& cell_;
   const rad::Color* floor_;
+  double noise_multiplier_;
   rad::LargeBuffer<rad::Color> value_;
+  std::vector<float> noise_;  // per cell, when the test is noise-aware
   std::vector<int> span_;
 };
 
 }  // namespace
 
 AdaptiveResult adaptiveSample(int width, int height, int spacing, double threshold,
-                              const CellFunction& cell, const rad::Color* floor) {
-  Grid grid(width, height, cell, floor);
+                              const CellFunction& cell, const rad::Color* floor, double noise_multiplier) {
+  Grid grid(width, height, cell, floor, noise_multiplier);
   const int step = std::max(1, spacing);
   // Corner positions: every `step` cells, and the last row/column.
   std::vector<int> xs, ys;

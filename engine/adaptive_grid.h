@@ -27,6 +27,11 @@ bool bigDifference(const rad::Color& a, const rad::Color& b, double threshold);
 // pixel that a component's difference must reach to be worth sampling.
 bool bigDifference(const rad::Color& a, const rad::Color& b, double threshold, const rad::Color& floor);
 
+// The same with an absolute allowance added: a channel differs only by more
+// than threshold × max(min(a, b), floor) + allowance (capict's noise test).
+bool bigDifference(const rad::Color& a, const rad::Color& b, double threshold, const rad::Color& floor,
+                   double allowance);
+
 struct AdaptiveResult {
   int width = 0, height = 0;
   rad::LargeBuffer<rad::Color> value;  // row 0 at the top
@@ -35,15 +40,27 @@ struct AdaptiveResult {
   std::size_t sampleCount() const;
 };
 
+// What the cell function gives: the cell's value and, optionally, the
+// standard deviation of its Monte Carlo noise (in brightness units).
+struct CellSample {
+  CellSample(const rad::Color& v, float noise_sd = 0.f) : value(v), noise(noise_sd) {}  // NOLINT: implicit on purpose
+  rad::Color value;
+  float noise = 0.f;
+};
+
 // The cell function: the value of cell (x, row_from_top). Called concurrently.
-using CellFunction = std::function<rad::Color(int x, int row)>;
+using CellFunction = std::function<CellSample(int x, int row)>;
 
 // Samples a width x height grid. spacing 1 computes every cell (the same
 // values as calling `cell` everywhere). threshold is rpict's -pt. `floor`,
 // when given, holds one colour per cell (row 0 at the top): two corners
 // differ only by more than threshold × the smaller of their floors (see the
-// four-argument bigDifference).
+// four-argument bigDifference). `noise_multiplier` k > 0 makes the test
+// noise-aware: two corners must also differ by more than k times the
+// standard deviation of their difference (the cells' noise added in
+// quadrature), so that Monte Carlo noise alone does not force sampling.
 AdaptiveResult adaptiveSample(int width, int height, int spacing, double threshold,
-                              const CellFunction& cell, const rad::Color* floor = nullptr);
+                              const CellFunction& cell, const rad::Color* floor = nullptr,
+                              double noise_multiplier = 0.0);
 
 }  // namespace engine

@@ -47,6 +47,45 @@ TEST(AdaptiveGrid, FloorsSpareSmallDifferencesWhereTheyAreSmallShares) {
   EXPECT_LT(right, size_t(6 * h));      // big floor: corner columns only
 }
 
+TEST(AdaptiveGrid, AnAllowanceAddsToTheRelativeTest) {
+  const rad::Color none;
+  EXPECT_TRUE(bigDifference(grey(1.0f), grey(1.2f), 0.05, none, 0.1));    // 0.2 > 0.05 + 0.1
+  EXPECT_FALSE(bigDifference(grey(1.0f), grey(1.12f), 0.05, none, 0.1));  // 0.12 < 0.15
+  EXPECT_FALSE(bigDifference(grey(1.0f), grey(1.12f), 0.05, grey(1.5f), 0.05));  // 0.12 < 0.075 + 0.05
+}
+
+TEST(AdaptiveGrid, NoiseAllowanceSparesNoiseButNotEdges) {
+  // Grain of standard deviation 0.06 on a level of 1, with a step of +2 at
+  // x = 40: told the grain's size, a 3-sigma test leaves the flat parts to
+  // the corners but still finds the step.
+  const int w = 81, h = 41;
+  constexpr float kSd = 0.06f;
+  const auto grain = [](int x, int y) {
+    std::uint32_t u = static_cast<std::uint32_t>(x * 73856093) ^ static_cast<std::uint32_t>(y * 19349663);
+    u = (u ^ (u >> 13)) * 0x5bd1e995u;
+    u ^= u >> 15;
+    return (static_cast<float>(u % 10000) / 10000.f - 0.5f) * kSd * 3.4641f;  // uniform, sd kSd
+  };
+  const CellFunction f = [&](int x, int y) -> CellSample {
+    return {grey(1.f + (x >= 40 ? 2.f : 0.f) + grain(x, y)), kSd};
+  };
+  const AdaptiveResult plain = adaptiveSample(w, h, 8, 0.05, f);
+  const AdaptiveResult aware = adaptiveSample(w, h, 8, 0.05, f, nullptr, 3.0);
+  EXPECT_GT(plain.sampleCount(), size_t(w * h / 3));
+  size_t flat = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      // Sampled cells away from the step, off the corner rows and columns.
+      const bool corner_line = x % 8 == 0 || y % 8 == 0;
+      if (aware.sampled[y * w + x] && (x < 32 || x > 40) && !corner_line) ++flat;
+    }
+  EXPECT_LT(flat, size_t(w * h / 50));
+  // The step stays sharp (interpolating across it would give values near
+  // 2), and interpolated cells stay close to the level they lie on.
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) EXPECT_NEAR(aware.value[y * w + x][0], x < 40 ? 1.f : 3.f, 4 * kSd) << x << ' ' << y;
+}
+
 TEST(AdaptiveGrid, SpacingOneComputesEveryCell) {
   std::atomic<int> calls{0};
   const CellFunction f = [&](int x, int y) {

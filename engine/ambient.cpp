@@ -116,7 +116,9 @@ rad::Color AmbientCalculator::fallback() const {
   return {grey, grey, grey};
 }
 
-rad::Color AmbientCalculator::ambient(const AmbientQuery& q, Sampler& sampler, AmbientTraceFn trace) const {
+rad::Color AmbientCalculator::ambient(const AmbientQuery& q, Sampler& sampler, AmbientTraceFn trace,
+                                      double* variance) const {
+  if (variance) *variance = 0.0;
   if (options_.ambient_divisions <= 0 || q.ambient_depth >= options_.ambient_bounces || q.excluded)
     return fallback();
   const double rdot = q.shading_normal_world.dot(q.surface_normal_world);
@@ -135,10 +137,14 @@ rad::Color AmbientCalculator::ambient(const AmbientQuery& q, Sampler& sampler, A
                                                 false, tilted, sampler, trace);
     if (h.status == 0) return fallback();
     rad::Color a = h.value;
+    if (variance) *variance = h.variance;
     if (h.status > 0 && tilted) {  // bump-mapped normal: rotate the estimate
       const Vec3 axis = q.surface_normal_world.cross(q.shading_normal_world);
       const double d = 1.0 + sgn * axis.dot(h.direction_gradient[0] * h.u_axis + h.direction_gradient[1] * h.v_axis);
-      if (d >= 0.05) a *= static_cast<float>(d);
+      if (d >= 0.05) {
+        a *= static_cast<float>(d);
+        if (variance) *variance *= d * d;
+      }
     }
     return a;
   }

@@ -123,7 +123,11 @@ class AmbientCalculator {
   // multambient() without the coefficient: the indirect term is
   // query.coefficient × ambient(...). Thread-safe and re-entrant (the callback
   // may shade surfaces that call ambient() again at a deeper ambient depth).
-  rad::Color ambient(const AmbientQuery& query, Sampler& sampler, AmbientTraceFn trace) const;
+  // `variance`, when given, gets the variance of the result's brightness as
+  // a Monte Carlo estimate: the hemisphere's at -aa 0, 0 for cached values
+  // and the -av fallback (their errors do not change from pixel to pixel).
+  rad::Color ambient(const AmbientQuery& query, Sampler& sampler, AmbientTraceFn trace,
+                     double* variance = nullptr) const;
 
   // Appends the records computed since the last sync to the -af file (no-op
   // without one). Throws std::runtime_error on write errors.

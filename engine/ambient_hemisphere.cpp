@@ -17,6 +17,7 @@ double meanChannel(const rad::Color& c) { return (double(c[0]) + c[1] + c[2]) / 
 struct Cell {
   Vec3 hit_world = Vec3::Zero();  // first sample's hit point (far hits clipped)
   rad::Color radiance;            // mean radiance of the cell's samples
+  int samples = 0;
 };
 
 // The sample grid and the frame it is mapped into. Cells are indexed
@@ -59,6 +60,7 @@ class Hemisphere {
     const AmbientSampleResult r = trace_(sample_ray_);
     if (!r.traced || !(r.distance_world > kTiny)) return false;
     Cell& c = cell(i, j);
+    c.samples = k + 1;
     if (k == 0) {
       const double d = std::min(r.distance_world, settings_.clip_distance_world);
       c.hit_world = query_.point_world + d * sample_ray_.ray.dir_world;
@@ -79,6 +81,7 @@ class Hemisphere {
   }
 
   void superSample(int count);
+  double varianceOfMean() const;
 
  private:
   const HemisphereSettings& settings_;
@@ -140,6 +143,36 @@ void Hemisphere::superSample(int count) {
       }
       remaining -= e;
     }
+}
+
+// The variance of mean()'s brightness, estimated from the strata: one
+// sample per stratum varies about as much as two neighbouring strata differ
+// (half their squared difference), a super-sampled stratum's mean by that
+// over its sample count, and the strata are independent. Neighbours also
+// differ by the light's real variation across the hemisphere, so this
+// errs on the high side, never on the low one.
+double Hemisphere::varianceOfMean() const {
+  const int n = n_;
+  auto b = [&](int i, int j) { return rad::brightness(cells_[i * n + j].radiance); };
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Cell& c = cells_[i * n + j];
+      if (c.samples == 0) continue;
+      double d2 = 0.0;
+      int pairs = 0;
+      const int di[4] = {-1, 1, 0, 0}, dj[4] = {0, 0, -1, 1};
+      for (int k = 0; k < 4; ++k) {
+        const int ii = i + di[k], jj = j + dj[k];
+        if (ii < 0 || jj < 0 || ii >= n || jj >= n) continue;
+        const double d = b(i, j) - b(ii, jj);
+        d2 += d * d;
+        ++pairs;
+      }
+      if (pairs > 0) sum += 0.5 * d2 / pairs / c.samples;
+    }
+  const double strata = double(n) * n;
+  return sum / (strata * strata);
 }
 
 // (a b^T + b a^T) / 2: the symmetric part of an outer product, which is all
@@ -312,6 +345,7 @@ HemisphereResult sampleHemisphere(const HemisphereSettings& s, const AmbientQuer
   }
   // Refused samples count as black, as in Radiance (roulette keeps it unbiased).
   result.value = h.mean();
+  result.variance = h.varianceOfMean();
   result.u_axis = h.ux();
   result.v_axis = h.uy();
   if ((!want_record && !want_rotation) || !complete || n < kMinCachedDivisions) {

@@ -31,6 +31,9 @@ struct HemisphereResult {
   // (some samples refused, or too few divisions for gradients); 1: all.
   int status = 0;
   rad::Color value;                 // mean sample radiance: irradiance / π
+  // The estimated variance of value's brightness (rad::brightness) as a
+  // Monte Carlo estimate: what -aa 0 renders show as noise.
+  double variance = 0.0;
   Vec3 u_axis = Vec3::Zero(), v_axis = Vec3::Zero();  // tangent axes of the radii
   double radius_world[2] = {0, 0};
   double position_gradient[2] = {0, 0};   // relative change per world unit along u, v

@@ -477,3 +477,69 @@ TEST(Ambient, FrozenCacheComputesWithoutStoring) {
 
 }  // namespace
 }  // namespace engine
+
+namespace engine {
+namespace {
+
+// The spread of `trials` independent -aa 0 estimates against the variance
+// the calculator predicts for them (their mean): {observed, predicted}.
+template <class Env>
+std::pair<double, double> observedAndPredictedVariance(const AmbientCalculator& calc, Env env, int trials) {
+  double sum = 0, sum2 = 0, predicted = 0;
+  for (int t = 0; t < trials; ++t) {
+    Sampler s(11, static_cast<std::uint64_t>(t));
+    double v = -1;
+    const double b = rad::brightness(calc.ambient(floorQuery(), s, env, &v));
+    EXPECT_GE(v, 0.0);
+    sum += b, sum2 += b * b, predicted += v;
+  }
+  const double mean = sum / trials;
+  return {(sum2 / trials - mean * mean) * trials / (trials - 1), predicted / trials};
+}
+
+TEST(Ambient, MonteCarloVarianceMatchesTheSpreadOfEstimates) {
+  // A lamp: radiance 200 in a 12° cone 40° off the normal, 1 elsewhere; the
+  // hemisphere estimate's noise comes from the few strata that see it.
+  const Vec3 axis = Vec3(std::sin(0.7), 0, std::cos(0.7));
+  const double cos_cone = std::cos(12.0 * std::numbers::pi / 180.0);
+  auto lamp = environment([&](const Vec3& d) {
+    const float v = d.dot(axis) > cos_cone ? 200.f : 1.f;
+    return rad::Color(v, v, v);
+  });
+  for (int as : {0, 128}) {
+    const AmbientCalculator calc(options(0.0, 256, as), kSceneSize, kSceneMin);
+    const auto [observed, predicted] = observedAndPredictedVariance(calc, lamp, 600);
+    SCOPED_TRACE(as);
+    EXPECT_GT(observed, 0.0);
+    // Neighbouring strata also differ by the lamp's edge itself, so the
+    // estimate errs high, but it must stay the right size.
+    EXPECT_GT(predicted, 0.8 * observed);
+    EXPECT_LT(predicted, 3.0 * observed);
+  }
+  // Independent noise in every direction: no structure for the strata to
+  // remove, so the prediction should be close.
+  auto grain = environment([](const Vec3& d) {
+    std::uint64_t h = static_cast<std::uint64_t>(std::llround(d.x() * 1e7)) * 0x9E3779B97F4A7C15ull ^
+                      static_cast<std::uint64_t>(std::llround(d.y() * 1e7));
+    h ^= h >> 31;
+    h *= 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 29;
+    const float v = static_cast<float>(h % 1000) / 250.f;  // uniform over [0, 4)
+    return rad::Color(v, v, v);
+  });
+  const AmbientCalculator calc(options(0.0, 256), kSceneSize, kSceneMin);
+  const auto [observed, predicted] = observedAndPredictedVariance(calc, grain, 600);
+  EXPECT_NEAR(predicted / observed, 1.0, 0.25);
+  // No noise where the light is uniform, and none for cached values.
+  Sampler s(1, 2);
+  double v = -1;
+  calc.ambient(floorQuery(), s, environment([](const Vec3&) { return rad::Color(1, 1, 1); }), &v);
+  EXPECT_NEAR(v, 0.0, 1e-12);
+  const AmbientCalculator cached(options(0.2, 256), kSceneSize, kSceneMin);
+  v = -1;
+  cached.ambient(floorQuery(), s, lamp, &v);
+  EXPECT_EQ(v, 0.0);
+}
+
+}  // namespace
+}  // namespace engine

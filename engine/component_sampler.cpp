@@ -3,6 +3,7 @@
 #include <tbb/concurrent_vector.h>
 #include <tbb/parallel_for.h>
 
+#include <cmath>
 #include <new>
 #include <optional>
 #include <type_traits>
@@ -147,15 +148,18 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
   // Pass 1: the direct pass, sampled on its radiance.
   {
     const BufferSampling& s = options.sampling[static_cast<int>(BufferId::direct)];
-    AdaptiveResult r = adaptiveSample(w, h, s.spacing, s.threshold, [&](int x, int row) {
+    AdaptiveResult r = adaptiveSample(w, h, s.spacing, s.threshold, [&](int x, int row) -> CellSample {
       const Cell& c = cells[static_cast<size_t>(row) * w + x];
       if (!c.hit) return c.escaped;
-      const Components comp = tracer.shadeComponents(hits.at(x, row), kDirectPass).radiance;
+      const ComponentSample comp = tracer.shadeComponents(hits.at(x, row), kDirectPass);
       rad::Color sum;
-      for (ComponentId id : {ComponentId::direct, ComponentId::mirror, ComponentId::glass_transmission})
-        sum += comp.radiance[index(id)];
-      return sum;
-    });
+      double variance = 0.0;
+      for (ComponentId id : {ComponentId::direct, ComponentId::mirror, ComponentId::glass_transmission}) {
+        sum += comp.radiance.radiance[index(id)];
+        variance += comp.variance[index(id)];
+      }
+      return {sum, static_cast<float>(std::sqrt(variance))};
+    }, nullptr, options.noise_multiplier);
     const int b = static_cast<int>(BufferId::direct);
     out.samples[b] = r.sampleCount();
     out.radiance[b] = std::move(r.value);
@@ -190,7 +194,7 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
       floor[i] = divideChannels(direct[i], cells[i].coefficient[k]);
     });
     const BufferSampling& s = options.sampling[b];
-    AdaptiveResult r = adaptiveSample(w, h, s.spacing, s.threshold, [&](int x, int row) {
+    AdaptiveResult r = adaptiveSample(w, h, s.spacing, s.threshold, [&](int x, int row) -> CellSample {
       const size_t i = static_cast<size_t>(row) * w + x;
       const Cell& c = cells[i];
       const rad::Color& coef = c.coefficient[k];
@@ -198,11 +202,14 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
         exact[i] = rad::Color{};  // the buffer holds an earlier pass's values
         return rad::Color{};
       }
-      const rad::Color radiance =
-          tracer.shadeComponents(hits.at(x, row), componentBit(comp)).radiance.radiance[index(comp)];
+      const ComponentSample sample = tracer.shadeComponents(hits.at(x, row), componentBit(comp));
+      const rad::Color& radiance = sample.radiance.radiance[index(comp)];
       exact[i] = radiance;
-      return divideChannels(radiance, coef);
-    }, floor.data());
+      // The noise in the same incoming-light units as the value.
+      const double b = rad::brightness(coef);
+      const double sd = b > 0 ? std::sqrt(sample.variance[index(comp)]) / b : 0.0;
+      return {divideChannels(radiance, coef), static_cast<float>(sd)};
+    }, floor.data(), options.noise_multiplier);
     tbb::parallel_for(size_t{0}, n, [&](size_t i) {
       const rad::Color v = r.sampled[i] ? exact[i] : multiplyChannels(r.value[i], cells[i].coefficient[k]);
       if (options.keep_buffers) out.radiance[b][i] = v;

@@ -41,6 +41,11 @@ struct ComponentSamplerOptions {
   // are added to the composite as they are made), which saves four
   // picture-sized buffers when no component output is asked for.
   bool keep_buffers = true;
+  // k > 0: every pass's test is noise-aware (adaptiveSample): corners must
+  // differ by more than k standard deviations of the Monte Carlo noise the
+  // tracer reports for them (ComponentSample::variance), so that -aa 0's
+  // noise alone does not force sampling. 0: off (the default).
+  double noise_multiplier = 0.0;
 };
 
 // The documented defaults: the direct pass as rpict's -ps 4 -pt .05; indirect

@@ -111,6 +111,19 @@ Sampler& componentStream(const Split* split, ComponentId id, Sampler& sampler, S
   return storage;
 }
 
+// At a first hit, the child rays of component `id` send the Monte Carlo
+// variance of what they gather to that component (below it they inherit
+// their parent's sink through spawn()).
+void routeNoise(const Split* split, ComponentId id, Path& child) {
+  if (split) child.noise_sink = split->variance ? &(*split->variance)[static_cast<std::size_t>(id)] : nullptr;
+}
+
+// The sink of an ambient estimate made at this hit for component `id`.
+double* noiseSink(const Split* split, ComponentId id, const Path& path) {
+  if (!split) return path.noise_sink;
+  return split->variance ? &(*split->variance)[static_cast<std::size_t>(id)] : nullptr;
+}
+
 // tracePrimary(): the first shaded hit is reached; record where it is and
 // what path arrived there (shadeComponents() resumes from exactly this).
 bool capture(const Split* split, const Ray& ray, const SurfaceHit& hit, const Path& path) {
@@ -198,7 +211,7 @@ std::optional<PrimaryHit> RayEngine::tracePrimary(const Ray& ray, const Sampler&
 
 ComponentSample RayEngine::shadeComponents(const PrimaryHit& first, ComponentMask mask) const {
   ComponentSample out;
-  const Split s{&out.radiance, &out.coefficient, mask & kAllComponents};
+  const Split s{&out.radiance, &out.coefficient, mask & kAllComponents, nullptr, nullptr, &out.variance};
   Sampler sampler = first.sampler;
   shadeHit(first.ray, first.hit, primaryPath(first.travelled), sampler, &s);
   out.coefficient[static_cast<std::size_t>(ComponentId::direct)] = {1.f, 1.f, 1.f};
@@ -341,7 +354,8 @@ bool RayEngine::spawn(const Path& parent, double parent_t, RayKind kind, rad::Co
 // descendant, and the ancestry bit that makes light sources black to them
 // (the direct calculation already counted those).
 rad::Color RayEngine::ambient(const rad::Color& coef, const SurfaceHit& hit, const Vec3& surface_normal_world,
-                              const Vec3& shading_normal_world, const Path& path, Sampler& sampler) const {
+                              const Vec3& shading_normal_world, const Path& path, Sampler& sampler,
+                              double* noise_sink) const {
   if (!ambient_) return mul(coef, options_.ambient_value);
   AmbientQuery q;
   q.point_world = hit.point_world;
@@ -371,7 +385,16 @@ rad::Color RayEngine::ambient(const rad::Color& coef, const SurfaceHit& hit, con
     }
     return out;
   };
-  return mul(coef, ambient_->ambient(q, sampler, trace_sample));
+  // Deeper estimates' noise is already in the spread of the samples above
+  // them: only the top one of a path counts.
+  const bool wants_noise = noise_sink && path.ambient_depth == 0;
+  double variance = 0.0;
+  const rad::Color value = ambient_->ambient(q, sampler, trace_sample, wants_noise ? &variance : nullptr);
+  if (wants_noise && variance > 0.0) {
+    const double scale = path.weight * rad::brightness(coef);
+    *noise_sink += scale * scale * variance;
+  }
+  return mul(coef, value);
 }
 
 rad::Color RayEngine::sourceRadiance(int index, const Ray& ray, int depth) const {
@@ -555,6 +578,7 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
     Path child;
     if (computes(split, ComponentId::indirect_specular) &&
         spawn(path, hit.t, RayKind::trans, &coef, child, spec_stream)) {
+      routeNoise(split, ComponentId::indirect_specular, child);
       const Result r = traceRay(continuation(ray, hit, transmitted_dir), child, spec_stream, nullptr);
       acc.add(ComponentId::indirect_specular, mul(r.color, coef));
       if (tspec >= 1.0 - kTiny) result.distance = hit.t + r.distance;
@@ -587,6 +611,7 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
     Path child;
     if (computes(split, ComponentId::indirect_specular) &&
         spawn(path, hit.t, RayKind::reflected, &coef, child, spec_stream)) {
+      routeNoise(split, ComponentId::indirect_specular, child);
       const Vec3 dir = (v + 2.0 * pdot * normal).normalized();
       const Result r = traceRay(rayFrom(hit.point_world, dir), child, spec_stream, nullptr);
       acc.add(ComponentId::indirect_specular, mul(r.color, coef));
@@ -625,6 +650,7 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
     rad::Color coef = specular_color;
     Path child;
     if (has_rspec && !rspec_below && spawn(path, hit.t, RayKind::rspecular, &coef, child, sampler)) {
+      routeNoise(split, ComponentId::indirect_glossy, child);
       const int wanted = wanted_samples(child);
       if (wanted > 1) coef = scaled(coef, 1.0 / wanted), child.weight /= wanted;
       rad::Color sum;
@@ -649,6 +675,7 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
     }
     coef = scaled(color, tspec);
     if (has_tspec && !tspec_below && spawn(path, hit.t, RayKind::tspecular, &coef, child, sampler)) {
+      routeNoise(split, ComponentId::indirect_glossy, child);
       const int wanted = wanted_samples(child);
       if (wanted > 1) coef = scaled(coef, 1.0 / wanted), child.weight /= wanted;
       int taken = 0;
@@ -672,13 +699,15 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
     if (rspec_below) coef += specular_color;  // unsampled gloss goes with the ambient
     noteCoefficient(split, ComponentId::indirect_diffuse, coef);
     if (diffuse_wanted)
-      acc.add(ComponentId::indirect_diffuse, ambient(coef, hit, normal, normal, path, diffuse_stream));
+      acc.add(ComponentId::indirect_diffuse, ambient(coef, hit, normal, normal, path, diffuse_stream,
+                                                     noiseSink(split, ComponentId::indirect_diffuse, path)));
   }
   if (tdiff > kTiny) {
     const rad::Color coef = scaled(color, tspec_below ? trans : tdiff);
     noteCoefficient(split, ComponentId::indirect_diffuse, coef);
     if (diffuse_wanted)
-      acc.add(ComponentId::indirect_diffuse, ambient(coef, hit, normal, -normal, path, diffuse_stream));
+      acc.add(ComponentId::indirect_diffuse, ambient(coef, hit, normal, -normal, path, diffuse_stream,
+                                                     noiseSink(split, ComponentId::indirect_diffuse, path)));
   }
 
   // Direct: dirnorm() for each source sample.
@@ -762,6 +791,7 @@ RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Ray& ray, 
     Path child;
     if (computes(split, ComponentId::glass_transmission) &&
         spawn(path, hit.t, RayKind::trans, &coef, child, transmission_stream)) {
+      routeNoise(split, ComponentId::glass_transmission, child);
       const Result r = traceRay(continuation(ray, hit, ray.dir_world), child, transmission_stream, nullptr);
       acc.add(ComponentId::glass_transmission, mul(r.color, coef));
       transmitted_distance = hit.t + r.distance;
@@ -779,6 +809,7 @@ RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Ray& ray, 
   Path child;
   if (computes(split, ComponentId::glass_reflection) &&
       spawn(path, hit.t, RayKind::reflected, &coef, child, reflection_stream)) {
+    routeNoise(split, ComponentId::glass_reflection, child);
     const Vec3 dir = (ray.dir_world + 2.0 * pdot * normal).normalized();
     const Result r = traceRay(rayFrom(hit.point_world, dir), child, reflection_stream, nullptr);
     reflected = mul(r.color, coef);
@@ -820,6 +851,7 @@ RayEngine::Result RayEngine::shadeMirror(const MirrorMaterial& m, const Ray& ray
   Sampler& stream = componentStream(split, ComponentId::mirror, sampler, mirror_storage);
   Path child;
   const bool go = spawn(path, hit.t, RayKind::reflected, &coef, child, stream);
+  routeNoise(split, ComponentId::mirror, child);
   if (relaying) {
     child.aimed_source = aimed->parent;  // the image's source is the next target
   } else if (!go) {

@@ -63,6 +63,9 @@ class RayEngine {
     int aimed_source = -1;        // rsrc: the source a shadow ray (or its continuation) is aimed at
     double eye_distance = 0;      // path length from the primary's origin to this ray's origin
     int ambient_depth = 0;        // ambient calculations in progress above this ray (rdepth)
+    // Where the Monte Carlo variance of this ray's ambient estimates goes
+    // (the first-hit component it contributes to; null: not wanted).
+    double* noise_sink = nullptr;
   };
   struct Result {
     rad::Color color;
@@ -80,6 +83,9 @@ class RayEngine {
     // tracePrimary(): record the first shaded hit there and shade nothing.
     PrimaryHit* capture = nullptr;
     bool* captured = nullptr;
+    // Filled when non-null: each component's Monte Carlo variance (see
+    // ComponentSample::variance).
+    std::array<double, kComponentCount>* variance = nullptr;
     bool wants(ComponentId id) const { return (mask & componentBit(id)) != 0; }
   };
 
@@ -109,8 +115,11 @@ class RayEngine {
   // `surface_normal` is the normal flipped towards the ray; `shading_normal`
   // the side gathered from (-surface_normal for diffuse transmission).
   // `hit` is the surface hit (its distance and object); `path` the arriving ray's.
+  // `noise_sink`, when non-null, gets the estimate's variance added (in the
+  // brightness of the value returned, times the path's weight squared).
   rad::Color ambient(const rad::Color& coef, const SurfaceHit& hit, const Vec3& surface_normal_world,
-                     const Vec3& shading_normal_world, const Path& path, Sampler& sampler) const;
+                     const Vec3& shading_normal_world, const Path& path, Sampler& sampler,
+                     double* noise_sink) const;
   // srcvalue(): the radiance of source `index` along `ray`, tested against
   // that source (and, for virtual ones, the mirrors relaying it) only.
   rad::Color sourceRadiance(int index, const Ray& ray, int depth) const;

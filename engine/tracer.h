@@ -94,9 +94,16 @@ struct PrimaryHit {
 // depends on the records the other components' rays have stored before, so
 // "alone equals with all" holds exactly at -ab 0, at -aa 0, or with a frozen
 // cache (AmbientCalculator::setFrozen).
+// `variance`: per component, the estimated variance of its brightness
+// (rad::brightness of its radiance) from the Monte Carlo ambient estimates
+// behind it, i.e. -aa 0's noise: each path's top estimate contributes its
+// hemisphere's variance times the squared weight it reaches the pixel with.
+// 0 without such estimates (cached or -av ambient, direct light); glossy
+// rays' own choice of direction is not counted.
 struct ComponentSample {
   Components radiance;
   std::array<rad::Color, kComponentCount> coefficient{};
+  std::array<double, kComponentCount> variance{};
 };
 
 struct TraceResult {

@@ -159,6 +159,48 @@ TEST_P(Components, EscapingRayHasNoFirstHit) {
   EXPECT_FALSE(tracer_->tracePrimary(clipped, Sampler(1, 1)).has_value());
 }
 
+// The variance shadeComponents() reports against the spread of the
+// component over independent re-shadings of the same first hit: at -aa 0
+// the indirect diffuse light, and the mirror's and the glass's, whose rays
+// gather Monte Carlo ambient light behind them; none at -ab 0.
+TEST_P(Components, VarianceMatchesTheSpreadOfEstimates) {
+  for (const ComponentId id : {ComponentId::indirect_diffuse, ComponentId::mirror, ComponentId::glass_transmission,
+                               ComponentId::direct}) {
+    const int k = static_cast<int>(id);
+    // The first pixel, in a fixed order, whose hit has the component.
+    std::optional<PrimaryHit> first;
+    for (int p = 0; p < kGrid * kGrid && !first; ++p) {
+      auto hit = tracer_->tracePrimary(pixelRay(p % kGrid, p / kGrid), Sampler(2, static_cast<std::uint64_t>(p)));
+      if (hit && rad::brightness(tracer_->shadeComponents(*hit, 0).coefficient[k]) > 0.1) first = hit;
+    }
+    ASSERT_TRUE(first.has_value()) << "no pixel has component " << k;
+    constexpr int kTrials = 300;
+    double sum = 0, sum2 = 0, predicted = 0;
+    for (int t = 0; t < kTrials; ++t) {
+      PrimaryHit h = *first;
+      h.sampler = Sampler(17, static_cast<std::uint64_t>(t));
+      const ComponentSample s = tracer_->shadeComponents(h, componentBit(id));
+      const double b = rad::brightness(s.radiance.radiance[k]);
+      sum += b, sum2 += b * b, predicted += s.variance[k];
+      for (int m = 0; m < kComponentCount; ++m) {
+        if (m == k) continue;
+        ASSERT_EQ(s.variance[m], 0.0) << "variance for " << m << " with only " << k;
+      }
+    }
+    const double mean = sum / kTrials;
+    const double observed = (sum2 / kTrials - mean * mean) * kTrials / (kTrials - 1);
+    predicted /= kTrials;
+    SCOPED_TRACE(testing::Message() << "component " << k << " observed " << observed << " predicted " << predicted);
+    if (GetParam() == 0 || id == ComponentId::direct) {
+      EXPECT_EQ(predicted, 0.0);
+    } else {
+      EXPECT_GT(observed, 0.0);
+      EXPECT_GT(predicted, 0.6 * observed);
+      EXPECT_LT(predicted, 3.0 * observed);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Ambient, Components, ::testing::Values(0, 1),
                          [](const ::testing::TestParamInfo<int>& i) {
                            return i.param == 0 ? std::string("ab0") : std::string("ab1_pure_mc");

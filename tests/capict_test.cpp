@@ -146,10 +146,40 @@ TEST_F(Capict, SameWhateverTheThreadCount) {
   EXPECT_TRUE(bytes(one) == bytes(two));
 }
 
+double meanBrightness(const rad::Picture& p) {
+  double sum = 0;
+  for (const auto& c : p.pixels) sum += rad::brightness(c);
+  return sum / static_cast<double>(p.pixels.size());
+}
+
+TEST_F(Capict, NoiseAwareTestsSpareMonteCarloNoise) {
+  // -aa 0: the indirect light is Monte Carlo noise from cell to cell, which
+  // -pn 3 lets the indirect pass interpolate; with no such noise (-ab 0)
+  // -pn changes nothing.
+  const std::string mc = "-aa 0 -ab 1 -ad 64 -as 0 ";
+  const rad::Picture plain = render("capict", mc + "-om plain");
+  const rad::Picture aware = render("capict", mc + "-pn 3 -om aware");
+  auto traced = [&](const std::string& prefix, const char* buffer) {
+    const rad::Picture map = rad::readPictureFile((dir_ / (prefix + "_" + buffer + "_samples.hdr")).string());
+    size_t n = 0;
+    for (const auto& c : map.pixels) n += c[0] > 0.5f;
+    return n;
+  };
+  const size_t plain_cells = traced("plain", "indirect_diffuse"), aware_cells = traced("aware", "indirect_diffuse");
+  EXPECT_LT(aware_cells, plain_cells * 7 / 10) << plain_cells << " vs " << aware_cells;
+  EXPECT_LE(traced("aware", "direct"), traced("plain", "direct"));  // the glass ball shows noise too
+  EXPECT_NEAR(meanBrightness(aware) / meanBrightness(plain), 1.0, 0.03);
+  // Deterministic still.
+  EXPECT_TRUE(bytes(render("capict", mc + "-pn 3 -n 1")) == bytes(render("capict", mc + "-pn 3 -n 2")));
+  EXPECT_TRUE(bytes(render("capict", "-ab 0 -pn 3")) == bytes(render("capict", "-ab 0")));
+}
+
 TEST_F(Capict, BadOptionsAreRefused) {
   const std::string base = "cd '" + dir_.string() + "' && '" + std::string(RENDER_BIN) + "/capict' ";
   EXPECT_NE(std::system((base + "-psa 0 room.rad > o1 2> e1").c_str()), 0);
   EXPECT_NE(std::system((base + "-pta x room.rad > o2 2> e2").c_str()), 0);
+  EXPECT_NE(std::system((base + "-pn -1 room.rad > o3 2> e3").c_str()), 0);
+  EXPECT_EQ(fs::file_size(dir_ / "o3"), 0u);
   EXPECT_EQ(fs::file_size(dir_ / "o1"), 0u);
   EXPECT_EQ(fs::file_size(dir_ / "o2"), 0u);
   std::ifstream e2(dir_ / "e2");

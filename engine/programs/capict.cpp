@@ -9,6 +9,7 @@
 //   -pss N -pts f    indirect specular light     (default 4, .05)
 //   -psg N -ptg f    indirect glossy light       (default 4, .05)
 //   -psr N -ptr f    glass reflection            (default 4, .05)
+//   -pn k            noise-aware tests (k standard deviations of the ambient noise; 0 off)
 //   -oc prefix       each buffer as prefix_NAME.hdr (they sum to the composite)
 //   -oe file.exr     one EXR: composite, a layer per buffer, samples.NAME maps
 //   -om prefix       sample maps prefix_NAME_samples.hdr: 1 where traced, 0 where interpolated
@@ -45,6 +46,7 @@ void addCapictOptions(rad::OptionParser& p, CapictOptions& o) {
     p.addInt(n.spacing, &s.spacing, std::string(n.what) + " sample spacing");
     p.addReal(n.threshold, &s.threshold, std::string(n.what) + " sample threshold");
   }
+  p.addReal("-pn", &o.sampling.noise_multiplier, "noise allowance (standard deviations, 0 off)");
   p.addString("-oc", &o.components_prefix, "");
   p.addString("-oe", &o.exr_path, "");
   p.addString("-om", &o.sample_maps_prefix, "");
@@ -72,6 +74,9 @@ constexpr const char* kUsage =
     "  -pss N -pts f   indirect specular  (default 4, .05)\n"
     "  -psg N -ptg f   indirect glossy    (default 4, .05)\n"
     "  -psr N -ptr f   glass reflection   (default 4, .05)\n"
+    "  -pn k           noise-aware tests: corners must also differ by more than k\n"
+    "                  standard deviations of their Monte Carlo noise (-aa 0's\n"
+    "                  ambient estimates); 0 (default) off. Try -pn 3 at -aa 0.\n"
     "  -oc prefix      write each buffer as prefix_NAME.hdr (they sum to the composite)\n"
     "  -oe file.exr    write one EXR: composite, one layer per buffer, samples.NAME maps\n"
     "  -om prefix      write sample maps prefix_NAME_samples.hdr (1 traced, 0 interpolated)\n"
@@ -89,6 +94,7 @@ int main(int argc, char** argv) {
     opts.sampling.sampling[static_cast<int>(engine::BufferId::direct)] = {pic.sample_spacing, pic.sample_threshold};
     for (const auto& s : opts.sampling.sampling)
       if (s.spacing < 1) throw rad::FormatError("sample spacings must be at least 1");
+    if (!(opts.sampling.noise_multiplier >= 0)) throw rad::FormatError("-pn must be 0 or more");
     session.prepare();
 
     const engine::ImageSetup& image = session.image();
