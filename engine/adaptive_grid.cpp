@@ -44,10 +44,14 @@ namespace {
 // square never overwrites what a subdivided neighbour settled on a shared edge.
 class Grid {
  public:
-  Grid(int w, int h, const CellFunction& cell, const rad::Color* floor, double noise_multiplier)
+  Grid(int w, int h, const CellFunction& cell, const rad::Color* floor, double noise_multiplier,
+       AdaptiveWorkspace& ws)
       : w_(w), h_(h), cell_(cell), floor_(floor), noise_multiplier_(noise_multiplier),
-        value_(static_cast<size_t>(w) * h), span_(static_cast<size_t>(w) * h, std::numeric_limits<int>::max()) {
-    if (noise_multiplier_ > 0) noise_.assign(static_cast<size_t>(w) * h, 0.f);
+        noisy_(noise_multiplier > 0), value_(std::move(ws.value)), span_(ws.span), noise_(ws.noise) {
+    const size_t n = static_cast<size_t>(w) * h;
+    value_.assign(n, rad::Color{});
+    span_.assign(n, std::numeric_limits<int>::max());
+    if (noisy_) noise_.assign(n, 0.f);
   }
 
   const rad::Color& sample(int x, int y) {
@@ -55,7 +59,7 @@ class Grid {
     if (span_[i] != 0) {
       const CellSample s = cell_(x, y);
       value_[i] = s.value;
-      if (!noise_.empty()) noise_[i] = s.noise;
+      if (noisy_) noise_[i] = s.noise;
       span_[i] = 0;
     }
     return value_[i];
@@ -77,14 +81,14 @@ class Grid {
     if (dx <= 1 && dy <= 1) return;  // every cell is a corner
     const size_t i00 = index(x0, y0), i10 = index(x1, y0), i01 = index(x0, y1), i11 = index(x1, y1);
     auto differs = [&](const rad::Color& a, size_t ia, const rad::Color& b, size_t ib) {
-      if (!floor_ && noise_.empty()) return bigDifference(a, b, threshold);
+      if (!floor_ && !noisy_) return bigDifference(a, b, threshold);
       rad::Color f;
       if (floor_) {
         const rad::Color& fa = floor_[ia];
         const rad::Color& fb = floor_[ib];
         f = rad::Color(std::min(fa[0], fb[0]), std::min(fa[1], fb[1]), std::min(fa[2], fb[2]));
       }
-      if (noise_.empty()) return bigDifference(a, b, threshold, f);
+      if (!noisy_) return bigDifference(a, b, threshold, f);
       const double na = noise_[ia], nb = noise_[ib];
       return bigDifference(a, b, threshold, f, noise_multiplier_ * std::sqrt(na * na + nb * nb));
     };
@@ -127,16 +131,19 @@ class Grid {
   const CellFunction& cell_;
   const rad::Color* floor_;
   double noise_multiplier_;
-  rad::LargeBuffer<rad::Color> value_;
-  std::vector<float> noise_;  // per cell, when the test is noise-aware
-  std::vector<int> span_;
+  bool noisy_;                          // the test is noise-aware
+  rad::LargeBuffer<rad::Color> value_;  // taken from the workspace, handed to the result
+  rad::LargeBuffer<int>& span_;
+  rad::LargeBuffer<float>& noise_;  // per cell, when noisy_
 };
 
 }  // namespace
 
 AdaptiveResult adaptiveSample(int width, int height, int spacing, double threshold,
-                              const CellFunction& cell, const rad::Color* floor, double noise_multiplier) {
-  Grid grid(width, height, cell, floor, noise_multiplier);
+                              const CellFunction& cell, const rad::Color* floor, double noise_multiplier,
+                              AdaptiveWorkspace* workspace) {
+  AdaptiveWorkspace own;
+  Grid grid(width, height, cell, floor, noise_multiplier, workspace ? *workspace : own);
   const int step = std::max(1, spacing);
   // Corner positions: every `step` cells, and the last row/column.
   std::vector<int> xs, ys;

@@ -48,6 +48,16 @@ struct CellSample {
   float noise = 0.f;
 };
 
+// Working storage that successive passes over grids of the same size can
+// share: on a VM the first touch of fresh picture-sized buffers costs more
+// than filling them (capict runs five passes). Give a result's `value` back
+// (std::move) when done with it to have it reused too.
+struct AdaptiveWorkspace {
+  rad::LargeBuffer<rad::Color> value;
+  rad::LargeBuffer<int> span;
+  rad::LargeBuffer<float> noise;
+};
+
 // The cell function: the value of cell (x, row_from_top). Called concurrently.
 using CellFunction = std::function<CellSample(int x, int row)>;
 
@@ -61,6 +71,6 @@ using CellFunction = std::function<CellSample(int x, int row)>;
 // quadrature), so that Monte Carlo noise alone does not force sampling.
 AdaptiveResult adaptiveSample(int width, int height, int spacing, double threshold,
                               const CellFunction& cell, const rad::Color* floor = nullptr,
-                              double noise_multiplier = 0.0);
+                              double noise_multiplier = 0.0, AdaptiveWorkspace* workspace = nullptr);
 
 }  // namespace engine

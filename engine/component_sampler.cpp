@@ -1,6 +1,5 @@
 #include "engine/component_sampler.h"
 
-#include <tbb/concurrent_vector.h>
 #include <tbb/parallel_for.h>
 
 #include <cmath>
@@ -48,7 +47,7 @@ int index(ComponentId c) { return static_cast<int>(c); }
 // What pass 0 keeps for every cell: whether the primary ray hit a surface,
 // the radiance of one that escaped (the sky, sources), and the coefficients of
 // the breakable components (compositing needs them everywhere). The hits
-// themselves are kept only for the cells some pass traces (HitStore).
+// themselves are not kept: see firstHit().
 struct Cell {
   bool hit = false;
   rad::Color escaped;
@@ -73,35 +72,17 @@ class CellArray {
   Cell* cells_;
 };
 
-// The primary-ray structure: the first hit of every cell a pass has traced
-// (point, normal, material, incoming direction and sampler state), made on
-// first use by tracing the cell's primary ray again, which gives exactly pass
-// 0's hit. Keeping them only where needed holds capict's memory near the
-// sampled fraction (all cells' hits took 850 MB at 1536x1536).
-class HitStore {
- public:
-  HitStore(const Tracer& tracer, const ImageSetup& image, size_t n)
-      : tracer_(tracer), image_(image), slot_(n, kNone) {}
-  // Not concurrently for the same cell (the adaptive grid never evaluates one
-  // cell twice at once); different cells may be asked for concurrently.
-  const PrimaryHit& at(int x, int row) {
-    const size_t i = static_cast<size_t>(row) * image_.xres + x;
-    if (slot_[i] == kNone) {
-      Sampler sampler = cellSampler(image_, x, row);
-      const auto ray = cellRay(image_, x, row, sampler);
-      auto it = hits_.push_back(*tracer_.tracePrimary(*ray, sampler));
-      slot_[i] = static_cast<std::uint32_t>(it - hits_.begin());
-    }
-    return hits_[slot_[i]];
-  }
-
- private:
-  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
-  const Tracer& tracer_;
-  const ImageSetup& image_;
-  std::vector<std::uint32_t> slot_;
-  tbb::concurrent_vector<PrimaryHit> hits_;
-};
+// The primary-ray structure: the first hit of a cell (point, normal,
+// material, incoming direction and sampler state), made when a pass needs it
+// by tracing the cell's primary ray again, which gives exactly pass 0's hit.
+// Re-tracing one primary ray costs less than keeping the hits: at 1536x1536
+// the stored hits of the traced cells were ~90 MB of fresh pages, whose
+// first touch on a VM cost more than the rays (all cells' hits took 850 MB).
+PrimaryHit firstHit(const Tracer& tracer, const ImageSetup& image, int x, int row) {
+  Sampler sampler = cellSampler(image, x, row);
+  const auto ray = cellRay(image, x, row, sampler);
+  return *tracer.tracePrimary(*ray, sampler);
+}
 
 bool anyPositive(const rad::Color& c) { return c[0] > 0.f || c[1] > 0.f || c[2] > 0.f; }
 
@@ -140,10 +121,12 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
       }
     }
   });
-  HitStore hits(tracer, image, n);
 
   ComponentBuffers out;
   out.width = w, out.height = h;
+
+  // The grid's buffers, shared by the passes (fresh pages cost a clearing each).
+  AdaptiveWorkspace workspace;
 
   // Pass 1: the direct pass, sampled on its radiance.
   {
@@ -151,7 +134,7 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
     AdaptiveResult r = adaptiveSample(w, h, s.spacing, s.threshold, [&](int x, int row) -> CellSample {
       const Cell& c = cells[static_cast<size_t>(row) * w + x];
       if (!c.hit) return c.escaped;
-      const ComponentSample comp = tracer.shadeComponents(hits.at(x, row), kDirectPass);
+      const ComponentSample comp = tracer.shadeComponents(firstHit(tracer, image, x, row), kDirectPass);
       rad::Color sum;
       double variance = 0.0;
       for (ComponentId id : {ComponentId::direct, ComponentId::mirror, ComponentId::glass_transmission}) {
@@ -159,7 +142,7 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
         variance += comp.variance[index(id)];
       }
       return {sum, static_cast<float>(std::sqrt(variance))};
-    }, nullptr, options.noise_multiplier);
+    }, nullptr, options.noise_multiplier, &workspace);
     const int b = static_cast<int>(BufferId::direct);
     out.samples[b] = r.sampleCount();
     out.radiance[b] = std::move(r.value);
@@ -202,14 +185,14 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
         exact[i] = rad::Color{};  // the buffer holds an earlier pass's values
         return rad::Color{};
       }
-      const ComponentSample sample = tracer.shadeComponents(hits.at(x, row), componentBit(comp));
+      const ComponentSample sample = tracer.shadeComponents(firstHit(tracer, image, x, row), componentBit(comp));
       const rad::Color& radiance = sample.radiance.radiance[index(comp)];
       exact[i] = radiance;
       // The noise in the same incoming-light units as the value.
       const double b = rad::brightness(coef);
       const double sd = b > 0 ? std::sqrt(sample.variance[index(comp)]) / b : 0.0;
       return {divideChannels(radiance, coef), static_cast<float>(sd)};
-    }, floor.data(), options.noise_multiplier);
+    }, floor.data(), options.noise_multiplier, &workspace);
     tbb::parallel_for(size_t{0}, n, [&](size_t i) {
       const rad::Color v = r.sampled[i] ? exact[i] : multiplyChannels(r.value[i], cells[i].coefficient[k]);
       if (options.keep_buffers) out.radiance[b][i] = v;
@@ -217,6 +200,7 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
     });
     out.samples[b] = r.sampleCount();
     out.sampled[b] = std::move(r.sampled);
+    workspace.value = std::move(r.value);
   }
 
   return out;

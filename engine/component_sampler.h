@@ -1,9 +1,10 @@
 #pragma once
 // Component-based adaptive sampling (the paper's §3.4, capict).
 //
-// Pass 0 traces one primary ray per grid cell and keeps its first hit: the
-// hit records are what the component rays start from, and they give every
-// cell its own material coefficients for compositing (cheap: one ray a cell).
+// Pass 0 traces one primary ray per grid cell for its material coefficients,
+// which compositing needs at every cell (cheap: one ray a cell). The later
+// passes launch their component rays from a cell's first hit, which they
+// make again by re-tracing its primary ray (the same hit, bit for bit).
 // Pass 1 samples the direct pass (direct light, emission, mirror reflection,
 // glass transmission: the non-breakable components) adaptively, as apict does.
 // Pass 2 samples each breakable component (indirect diffuse, indirect
