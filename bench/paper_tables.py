@@ -47,7 +47,7 @@ RENDERERS = ["tpict", "apict", "capict"]
 # cent per cell, which the default thresholds refine everywhere: the tuned
 # run makes the tests noise-aware (-pn 3) and relaxes the thresholds.
 TUNED = {
-    "cornell_noic": ["-pn", "3", "-pt", ".5", "-pta", ".5", "-ptg", ".5", "-ptr", ".5"],
+    "cornell_noic": ["-pn", "3", "-pt", "1", "-pta", "1", "-ptg", "1", "-ptr", "1", "-psa", "16", "-psg", "4"],
 }
 
 

@@ -44,10 +44,9 @@ namespace {
 // square never overwrites what a subdivided neighbour settled on a shared edge.
 class Grid {
  public:
-  Grid(int w, int h, const CellFunction& cell, const rad::Color* floor, double noise_multiplier,
-       AdaptiveWorkspace& ws)
-      : w_(w), h_(h), cell_(cell), floor_(floor), noise_multiplier_(noise_multiplier),
-        noisy_(noise_multiplier > 0), value_(std::move(ws.value)), span_(ws.span), noise_(ws.noise) {
+  Grid(int w, int h, const CellFunction& cell, const AdaptiveTest& test, AdaptiveWorkspace& ws)
+      : w_(w), h_(h), cell_(cell), floor_(test.floor), region_(test.region), noise_multiplier_(test.noise_multiplier),
+        noisy_(test.noise_multiplier > 0), edge_samples_(test.edge_samples), value_(std::move(ws.value)), span_(ws.span), noise_(ws.noise) {
     const size_t n = static_cast<size_t>(w) * h;
     value_.assign(n, rad::Color{});
     span_.assign(n, std::numeric_limits<int>::max());
@@ -81,6 +80,7 @@ class Grid {
     if (dx <= 1 && dy <= 1) return;  // every cell is a corner
     const size_t i00 = index(x0, y0), i10 = index(x1, y0), i01 = index(x0, y1), i11 = index(x1, y1);
     auto differs = [&](const rad::Color& a, size_t ia, const rad::Color& b, size_t ib) {
+      if (region_ && region_[ia] != region_[ib]) return true;
       if (!floor_ && !noisy_) return bigDifference(a, b, threshold);
       rad::Color f;
       if (floor_) {
@@ -92,8 +92,26 @@ class Grid {
       const double na = noise_[ia], nb = noise_[ib];
       return bigDifference(a, b, threshold, f, noise_multiplier_ * std::sqrt(na * na + nb * nb));
     };
-    const bool differ = differs(c00, i00, c10, i10) || differs(c00, i00, c01, i01) || differs(c00, i00, c11, i11) ||
-                        differs(c10, i10, c01, i01) || differs(c10, i10, c11, i11) || differs(c01, i01, c11, i11);
+    bool differ = differs(c00, i00, c10, i10) || differs(c00, i00, c01, i01) || differs(c00, i00, c11, i11) ||
+                  differs(c10, i10, c01, i01) || differs(c10, i10, c11, i11) || differs(c01, i01, c11, i11);
+    if (!differ && edge_samples_) {
+      // Cells on the edges that a neighbouring square has already computed
+      // are free evidence: one that differs from the ends of its edge means
+      // the corners missed something.
+      auto edge = [&](int xa, int ya, int xb, int yb, const rad::Color& ca, size_t ia, const rad::Color& cb,
+                      size_t ib) {
+        const int steps = std::max(std::abs(xb - xa), std::abs(yb - ya));
+        for (int k = 1; k < steps; ++k) {
+          const int x = xa + (xb - xa) * k / steps, y = ya + (yb - ya) * k / steps;
+          const size_t i = index(x, y);
+          if (span_[i] != 0) continue;
+          if (differs(value_[i], i, ca, ia) || differs(value_[i], i, cb, ib)) return true;
+        }
+        return false;
+      };
+      differ = edge(x0, y0, x1, y0, c00, i00, c10, i10) || edge(x0, y1, x1, y1, c01, i01, c11, i11) ||
+               edge(x0, y0, x0, y1, c00, i00, c01, i01) || edge(x1, y0, x1, y1, c10, i10, c11, i11);
+    }
     if (differ) {
       const int xm = x0 + dx / 2, ym = y0 + dy / 2;
       for (int y : {y0, ym, y1})
@@ -130,8 +148,10 @@ class Grid {
   int w_, h_;
   const CellFunction& cell_;
   const rad::Color* floor_;
+  const std::uint32_t* region_;
   double noise_multiplier_;
   bool noisy_;                          // the test is noise-aware
+  bool edge_samples_;
   rad::LargeBuffer<rad::Color> value_;  // taken from the workspace, handed to the result
   rad::LargeBuffer<int>& span_;
   rad::LargeBuffer<float>& noise_;  // per cell, when noisy_
@@ -139,11 +159,11 @@ class Grid {
 
 }  // namespace
 
-AdaptiveResult adaptiveSample(int width, int height, int spacing, double threshold,
-                              const CellFunction& cell, const rad::Color* floor, double noise_multiplier,
-                              AdaptiveWorkspace* workspace) {
+AdaptiveResult adaptiveSample(int width, int height, const CellFunction& cell, const AdaptiveTest& test) {
   AdaptiveWorkspace own;
-  Grid grid(width, height, cell, floor, noise_multiplier, workspace ? *workspace : own);
+  Grid grid(width, height, cell, test, test.workspace ? *test.workspace : own);
+  const int spacing = test.spacing;
+  const double threshold = test.threshold;
   const int step = std::max(1, spacing);
   // Corner positions: every `step` cells, and the last row/column.
   std::vector<int> xs, ys;

@@ -61,16 +61,42 @@ struct AdaptiveWorkspace {
 // The cell function: the value of cell (x, row_from_top). Called concurrently.
 using CellFunction = std::function<CellSample(int x, int row)>;
 
+// How adaptiveSample tests a square's corners.
+struct AdaptiveTest {
+  int spacing = 4;         // cells between the first corners
+  double threshold = 0.05; // rpict's -pt
+  // Per cell (row 0 at the top), when given: two corners differ only by more
+  // than threshold × the smaller of their floors (the four-argument
+  // bigDifference).
+  const rad::Color* floor = nullptr;
+  // k > 0 makes the test noise-aware: two corners must also differ by more
+  // than k times the standard deviation of their difference (the cells'
+  // CellSample::noise added in quadrature), so that Monte Carlo noise alone
+  // does not force sampling.
+  double noise_multiplier = 0.0;
+  // Per cell, when given: corners in different regions always differ,
+  // whatever their values (capict: cells whose first hits have different
+  // materials, where a pass's value may be 0 on both sides of an edge that
+  // hides a thin feature between the corners).
+  const std::uint32_t* region = nullptr;
+  // Also test the cells on a square's edges that a neighbouring square has
+  // already computed against the ends of their edge (classic adaptive
+  // sampling looks at the corners only, and fills a square whose corners
+  // agree even when its neighbour found a feature on their shared edge).
+  bool edge_samples = false;
+  AdaptiveWorkspace* workspace = nullptr;  // reused storage, when given
+};
+
 // Samples a width x height grid. spacing 1 computes every cell (the same
-// values as calling `cell` everywhere). threshold is rpict's -pt. `floor`,
-// when given, holds one colour per cell (row 0 at the top): two corners
-// differ only by more than threshold × the smaller of their floors (see the
-// four-argument bigDifference). `noise_multiplier` k > 0 makes the test
-// noise-aware: two corners must also differ by more than k times the
-// standard deviation of their difference (the cells' noise added in
-// quadrature), so that Monte Carlo noise alone does not force sampling.
-AdaptiveResult adaptiveSample(int width, int height, int spacing, double threshold,
-                              const CellFunction& cell, const rad::Color* floor = nullptr,
-                              double noise_multiplier = 0.0, AdaptiveWorkspace* workspace = nullptr);
+// values as calling `cell` everywhere).
+AdaptiveResult adaptiveSample(int width, int height, const CellFunction& cell, const AdaptiveTest& test);
+
+// The plain test (apict): relative threshold only.
+inline AdaptiveResult adaptiveSample(int width, int height, int spacing, double threshold, const CellFunction& cell) {
+  AdaptiveTest test;
+  test.spacing = spacing;
+  test.threshold = threshold;
+  return adaptiveSample(width, height, cell, test);
+}
 
 }  // namespace engine

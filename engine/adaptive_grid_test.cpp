@@ -38,7 +38,10 @@ TEST(AdaptiveGrid, FloorsSpareSmallDifferencesWhereTheyAreSmallShares) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) floor[y * w + x] = grey(x < 32 ? 0.f : 100.f);
   const AdaptiveResult plain = adaptiveSample(w, h, 8, 0.05, f);
-  const AdaptiveResult floored = adaptiveSample(w, h, 8, 0.05, f, floor.data());
+  AdaptiveTest test;
+  test.spacing = 8;
+  test.floor = floor.data();
+  const AdaptiveResult floored = adaptiveSample(w, h, f, test);
   size_t left = 0, right = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) (x < 32 ? left : right) += floored.sampled[y * w + x];
@@ -70,7 +73,10 @@ TEST(AdaptiveGrid, NoiseAllowanceSparesNoiseButNotEdges) {
     return {grey(1.f + (x >= 40 ? 2.f : 0.f) + grain(x, y)), kSd};
   };
   const AdaptiveResult plain = adaptiveSample(w, h, 8, 0.05, f);
-  const AdaptiveResult aware = adaptiveSample(w, h, 8, 0.05, f, nullptr, 3.0);
+  AdaptiveTest test;
+  test.spacing = 8;
+  test.noise_multiplier = 3.0;
+  const AdaptiveResult aware = adaptiveSample(w, h, f, test);
   EXPECT_GT(plain.sampleCount(), size_t(w * h / 3));
   size_t flat = 0;
   for (int y = 0; y < h; ++y)
@@ -84,6 +90,52 @@ TEST(AdaptiveGrid, NoiseAllowanceSparesNoiseButNotEdges) {
   // 2), and interpolated cells stay close to the level they lie on.
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) EXPECT_NEAR(aware.value[y * w + x][0], x < 40 ? 1.f : 3.f, 4 * kSd) << x << ' ' << y;
+}
+
+TEST(AdaptiveGrid, RegionsRefineEdgesThatHideThinFeatures) {
+  // 0 everywhere but a lit line at row 10, between corner rows 8 and 16; the
+  // surface changes at row 11. Corners alone never see the line; different
+  // regions across the square make it split and find it.
+  const int w = 33, h = 25;
+  const CellFunction f = [](int, int y) { return grey(y == 10 ? 1.f : 0.f); };
+  std::vector<std::uint32_t> region(w * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) region[y * w + x] = y <= 10 ? 1 : 2;
+  const AdaptiveResult plain = adaptiveSample(w, h, 8, 0.05, f);
+  AdaptiveTest test;
+  test.spacing = 8;
+  test.region = region.data();
+  const AdaptiveResult split = adaptiveSample(w, h, f, test);
+  for (int x = 0; x < w; ++x) {
+    EXPECT_EQ(plain.value[10 * w + x][0], 0.f);
+    EXPECT_EQ(split.value[10 * w + x][0], 1.f) << x;
+  }
+  // Inside one region the squares are filled from their corners as before.
+  EXPECT_EQ(split.sampled[4 * w + 4], 0);
+  EXPECT_EQ(split.sampled[20 * w + 4], 0);
+}
+
+TEST(AdaptiveGrid, EdgeSamplesOfANeighbourRefineASquare) {
+  // Squares [0,8] and [8,16] (spacing 8). The left one refines (its corner
+  // (0,0) is lit) and so computes (8,4) on the shared edge, which is lit by
+  // a blob reaching into the right square. The right square's corners are
+  // all dark: classic sampling fills it with 0; with edge samples it splits.
+  const int w = 17, h = 9;
+  const CellFunction f = [](int x, int y) {
+    const bool blob = x >= 8 && x <= 10 && y >= 3 && y <= 5;
+    return grey((x == 0 && y == 0) || blob ? 1.f : 0.f);
+  };
+  const AdaptiveResult classic = adaptiveSample(w, h, 8, 0.05, f);
+  AdaptiveTest test;
+  test.spacing = 8;
+  test.edge_samples = true;
+  const AdaptiveResult edges = adaptiveSample(w, h, f, test);
+  ASSERT_EQ(classic.sampled[4 * w + 8], 1);  // the neighbour's evidence
+  EXPECT_EQ(classic.value[4 * w + 10][0], 0.f);
+  for (int y = 3; y <= 5; ++y)
+    for (int x = 8; x <= 10; ++x) EXPECT_EQ(edges.value[y * w + x][0], 1.f) << x << ' ' << y;
+  // Far from the blob the right square stays interpolated.
+  EXPECT_EQ(edges.sampled[1 * w + 15], 0);
 }
 
 TEST(AdaptiveGrid, SpacingOneComputesEveryCell) {
@@ -132,16 +184,31 @@ TEST(AdaptiveGrid, SameResultWhateverTheThreadCount) {
     const float v = std::sin(x * 0.37f) * std::cos(y * 0.21f);
     return grey(1.5f + v + (x * 7 + y * 3) % 5 * 0.05f);
   };
-  auto run = [&](int threads) {
-    tbb::task_arena arena(threads);
-    AdaptiveResult r;
-    arena.execute([&] { r = adaptiveSample(101, 67, 6, 0.05, f); });
-    return r;
-  };
-  const AdaptiveResult one = run(1), two = run(2), four = run(4);
-  EXPECT_TRUE(one.value == two.value);
-  EXPECT_TRUE(one.value == four.value);
-  EXPECT_EQ(one.sampled, two.sampled);
+  // Also with every optional test: edge samples read cells that
+  // neighbouring squares computed, which the phases order.
+  std::vector<std::uint32_t> region(101 * 67);
+  for (int i = 0; i < 101 * 67; ++i) region[i] = (i % 101) / 17 + (i / 101) / 13;
+  for (const bool optional : {false, true}) {
+    AdaptiveTest test;
+    test.spacing = 6;
+    if (optional) {
+      test.region = region.data();
+      test.edge_samples = true;
+      test.noise_multiplier = 1.0;
+    }
+    const CellFunction noisy = [&](int x, int y) -> CellSample { return {f(x, y).value, 0.02f}; };
+    auto run = [&](int threads) {
+      tbb::task_arena arena(threads);
+      AdaptiveResult r;
+      arena.execute([&] { r = adaptiveSample(101, 67, noisy, test); });
+      return r;
+    };
+    const AdaptiveResult one = run(1), two = run(2), four = run(4);
+    EXPECT_TRUE(one.value == two.value) << optional;
+    EXPECT_TRUE(one.value == four.value) << optional;
+    EXPECT_EQ(one.sampled, two.sampled);
+    EXPECT_EQ(one.sampled, four.sampled);
+  }
 }
 
 TEST(AdaptiveGrid, TinyAndThinGrids) {

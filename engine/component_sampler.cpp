@@ -28,7 +28,7 @@ ComponentSamplerOptions defaultComponentSampling() {
   o.sampling[static_cast<int>(BufferId::direct)] = {4, 0.05};
   o.sampling[static_cast<int>(BufferId::indirect_diffuse)] = {8, 0.05};
   o.sampling[static_cast<int>(BufferId::indirect_specular)] = {4, 0.05};
-  o.sampling[static_cast<int>(BufferId::indirect_glossy)] = {4, 0.05};
+  o.sampling[static_cast<int>(BufferId::indirect_glossy)] = {2, 0.05};
   o.sampling[static_cast<int>(BufferId::glass_reflection)] = {4, 0.05};
   return o;
 }
@@ -103,11 +103,16 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
   const int w = image.xres, h = image.yres;
   const size_t n = static_cast<size_t>(w) * h;
   CellArray cells(n);
+  // Per cell: 1 + the object of the first hit (0: none), for the tests'
+  // regions (see the direct pass).
+  rad::LargeBuffer<std::uint32_t> surface(n);
+  rad::LargeBuffer<std::uint32_t> region(n);
 
   // Pass 0: the coefficients of every cell.
   tbb::parallel_for(0, h, [&](int row) {
     for (int x = 0; x < w; ++x) {
-      Cell& c = cells.construct(static_cast<size_t>(row) * w + x);
+      const size_t i = static_cast<size_t>(row) * w + x;
+      Cell& c = cells.construct(i);
       Sampler sampler = cellSampler(image, x, row);
       const auto ray = cellRay(image, x, row, sampler);
       if (!ray) continue;
@@ -115,7 +120,13 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
       c.hit = primary.has_value();
       if (c.hit) {
         const auto coefficient = tracer.shadeComponents(*primary, 0).coefficient;
-        for (int k = 0; k < 4; ++k) c.coefficient[k] = coefficient[index(kBreakable[k])];
+        bool breakable = false;
+        for (int k = 0; k < 4; ++k) {
+          c.coefficient[k] = coefficient[index(kBreakable[k])];
+          breakable = breakable || anyPositive(c.coefficient[k]);
+        }
+        surface[i] = static_cast<std::uint32_t>(primary->hit.object + 1);
+        if (breakable) region[i] = surface[i];
       } else {
         c.escaped = tracer.traceComponents(*ray, sampler).total();
       }
@@ -128,10 +139,21 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
   // The grid's buffers, shared by the passes (fresh pages cost a clearing each).
   AdaptiveWorkspace workspace;
 
-  // Pass 1: the direct pass, sampled on its radiance.
+  // Pass 1: the direct pass, sampled on its radiance. Corners whose first
+  // hits lie on different surfaces, where a breakable component is
+  // involved, count as different whatever their values: the direct light is
+  // often 0 on both sides of such an edge (a shadowed floor against a dark
+  // gap), and a lit sliver between the corners would be lost, where apict
+  // sees the edge in the breakable part of its total. Without breakable
+  // components the test is apict's.
   {
     const BufferSampling& s = options.sampling[static_cast<int>(BufferId::direct)];
-    AdaptiveResult r = adaptiveSample(w, h, s.spacing, s.threshold, [&](int x, int row) -> CellSample {
+    AdaptiveTest test{s.spacing, s.threshold};
+    test.noise_multiplier = options.noise_multiplier;
+    test.region = region.data();
+    test.edge_samples = true;
+    test.workspace = &workspace;
+    AdaptiveResult r = adaptiveSample(w, h, [&](int x, int row) -> CellSample {
       const Cell& c = cells[static_cast<size_t>(row) * w + x];
       if (!c.hit) return c.escaped;
       const ComponentSample comp = tracer.shadeComponents(firstHit(tracer, image, x, row), kDirectPass);
@@ -142,7 +164,7 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
         variance += comp.variance[index(id)];
       }
       return {sum, static_cast<float>(std::sqrt(variance))};
-    }, nullptr, options.noise_multiplier, &workspace);
+    }, test);
     const int b = static_cast<int>(BufferId::direct);
     out.samples[b] = r.sampleCount();
     out.radiance[b] = std::move(r.value);
@@ -173,11 +195,21 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
     // visible share of the larger of the component and the direct pass. In
     // the incoming-light units of this pass, that floor is direct / coefficient.
     const rad::LargeBuffer<rad::Color>& direct = out.radiance[static_cast<int>(BufferId::direct)];
+    // Incoming light is smooth across a surface but not across the edge
+    // between two (a gap between books shows the shelf deep behind them):
+    // corners on different surfaces that have the component differ.
     tbb::parallel_for(size_t{0}, n, [&](size_t i) {
       floor[i] = divideChannels(direct[i], cells[i].coefficient[k]);
+      region[i] = cells[i].hit && anyPositive(cells[i].coefficient[k]) ? surface[i] : 0;
     });
     const BufferSampling& s = options.sampling[b];
-    AdaptiveResult r = adaptiveSample(w, h, s.spacing, s.threshold, [&](int x, int row) -> CellSample {
+    AdaptiveTest test{s.spacing, s.threshold};
+    test.floor = floor.data();
+    test.region = region.data();
+    test.noise_multiplier = options.noise_multiplier;
+    test.edge_samples = true;
+    test.workspace = &workspace;
+    AdaptiveResult r = adaptiveSample(w, h, [&](int x, int row) -> CellSample {
       const size_t i = static_cast<size_t>(row) * w + x;
       const Cell& c = cells[i];
       const rad::Color& coef = c.coefficient[k];
@@ -192,7 +224,7 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
       const double b = rad::brightness(coef);
       const double sd = b > 0 ? std::sqrt(sample.variance[index(comp)]) / b : 0.0;
       return {divideChannels(radiance, coef), static_cast<float>(sd)};
-    }, floor.data(), options.noise_multiplier, &workspace);
+    }, test);
     tbb::parallel_for(size_t{0}, n, [&](size_t i) {
       const rad::Color v = r.sampled[i] ? exact[i] : multiplyChannels(r.value[i], cells[i].coefficient[k]);
       if (options.keep_buffers) out.radiance[b][i] = v;

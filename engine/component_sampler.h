@@ -50,8 +50,10 @@ struct ComponentSamplerOptions {
 };
 
 // The documented defaults: the direct pass as rpict's -ps 4 -pt .05; indirect
-// diffuse light is smooth, so it is sampled twice as sparsely; the sharp
-// components keep the direct pass's spacing.
+// diffuse light is smooth, so it is sampled twice as sparsely; glossy
+// reflections twice as densely (a glossy metal reflects sharp detail that
+// spacing 4 missed more often than apict: measured with a shared cache);
+// the other sharp components keep the direct pass's spacing.
 ComponentSamplerOptions defaultComponentSampling();
 
 struct ComponentBuffers {

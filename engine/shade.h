@@ -49,6 +49,9 @@ class RayEngine {
   std::optional<PrimaryHit> tracePrimary(const Ray& ray, const Sampler& sampler) const;
   ComponentSample shadeComponents(const PrimaryHit& hit, ComponentMask mask) const;
   std::uint64_t rayCount() const { return ray_count_.total(); }
+  std::int32_t objectMaterial(std::int32_t object) const {
+    return scene_.objects()[static_cast<std::size_t>(object)].material;
+  }
   double sceneSize() const { return scene_size_; }
   const LightSources& lightSources() const { return lights_; }
   // The ambient calculation; null at -ab 0 (or -ad 0), where -av is used.

@@ -7,7 +7,7 @@
 //   -ps N -pt f      the direct pass (direct light, emission, mirror, glass transmission)
 //   -psa N -pta f    indirect diffuse light      (default 8, .05)
 //   -pss N -pts f    indirect specular light     (default 4, .05)
-//   -psg N -ptg f    indirect glossy light       (default 4, .05)
+//   -psg N -ptg f    indirect glossy light       (default 2, .05)
 //   -psr N -ptr f    glass reflection            (default 4, .05)
 //   -pn k            noise-aware tests (k standard deviations of the ambient noise; 0 off)
 //   -oc prefix       each buffer as prefix_NAME.hdr (they sum to the composite)
@@ -72,7 +72,7 @@ constexpr const char* kUsage =
     "refined where its differences are a visible share of the pixel.\n"
     "  -psa N -pta f   indirect diffuse   (default 8, .05)\n"
     "  -pss N -pts f   indirect specular  (default 4, .05)\n"
-    "  -psg N -ptg f   indirect glossy    (default 4, .05)\n"
+    "  -psg N -ptg f   indirect glossy    (default 2, .05)\n"
     "  -psr N -ptr f   glass reflection   (default 4, .05)\n"
     "  -pn k           noise-aware tests: corners must also differ by more than k\n"
     "                  standard deviations of their Monte Carlo noise (-aa 0's\n"
