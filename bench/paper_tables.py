@@ -15,7 +15,10 @@ column always runs the defaults), and writes:
   OUT/figures.json every figure
   OUT/NAME_RENDERER.hdr, OUT/NAME_RENDERER_vdp.png  pictures and VDP maps
 
-  bench/paper_tables.py [--quick] [--size N] [--out DIR] [--scenes a,b] [--threads N]
+  bench/paper_tables.py [--quick] [--size N] [--out DIR] [--scenes a,b] [--threads N] [--repeat N]
+
+Times of the cached cases are the median of --repeat runs (default 3),
+round-robin over the renderers; the case without a cache runs once.
 
 --quick renders 64x64-pixel outputs (a CI smoke test: not timed seriously,
 but the tables must come out with sane values). Nothing is faked: a renderer
@@ -25,6 +28,7 @@ import argparse
 import json
 import os
 import re
+import statistics
 import subprocess
 import sys
 import time
@@ -87,8 +91,10 @@ def main():
     ap.add_argument("--threads", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"))
     ap.add_argument("--size", type=int, default=0, help="output pixels across (default 512, --quick 64)")
+    ap.add_argument("--repeat", type=int, default=0, help="runs per renderer of the cached cases (default 3, --quick 1)")
     a = ap.parse_args()
     size = a.size or (64 if a.quick else 512)
+    a.repeat = a.repeat or (1 if a.quick else 3)
     os.makedirs(a.out, exist_ok=True)
     wanted = set(a.scenes.split(","))
     built = [r for r in RENDERERS if os.access(os.path.join(ROOT, "build", "engine", "programs", r), os.X_OK)]
@@ -104,16 +110,28 @@ def main():
             sys.exit(77)
         entry = {"options": " ".join(opts), "cells_per_pixel": cells, "rows": {}}
         variants = built + ["tpict2"] + (["capict_tuned"] if "capict" in built and case in TUNED else [])
-        for r in variants:
-            binary = os.path.join(ROOT, "build", "engine", "programs",
-                                  {"tpict2": "tpict", "capict_tuned": "capict"}.get(r, r))
-            extra = {"tpict2": ["-u+"], "capict_tuned": TUNED.get(case, [])}.get(r, [])
-            if extra:
-                entry["rows"].setdefault(r, {})["options"] = " ".join(extra)
-            pic = os.path.join(a.out, "%s_%s.hdr" % (case, r))
-            t = run_render(binary, scene_dir, folder, opts, cells, size, a.threads, pic, extra)
-            entry["rows"].setdefault(r, {}).update({"time_s": round(t, 3), "picture": pic})
-            print("%-13s %-7s %7.2f s" % (case, r, t), flush=True)
+        # Times on a shared VM drift by +-20% between runs, and with a cache
+        # the work itself varies with the fill order: the cached cases run
+        # every variant `--repeat` times, round-robin, and report the median.
+        # The case without a cache does the same work every time and takes
+        # minutes: once.
+        rounds = 1 if "-aa" in opts and opts[opts.index("-aa") + 1] == "0" else max(1, a.repeat)
+        for k in range(rounds):
+            for r in variants:
+                binary = os.path.join(ROOT, "build", "engine", "programs",
+                                      {"tpict2": "tpict", "capict_tuned": "capict"}.get(r, r))
+                extra = {"tpict2": ["-u+"], "capict_tuned": TUNED.get(case, [])}.get(r, [])
+                row = entry["rows"].setdefault(r, {"times_s": []})
+                if extra:
+                    row["options"] = " ".join(extra)
+                pic = os.path.join(a.out, "%s_%s.hdr" % (case, r) if k == 0 else "%s_%s_again.hdr" % (case, r))
+                t = run_render(binary, scene_dir, folder, opts, cells, size, a.threads, pic, extra)
+                row["times_s"].append(round(t, 3))
+                if k == 0:
+                    row["picture"] = pic
+                print("%-13s %-7s %7.2f s" % (case, r, t), flush=True)
+        for row in entry["rows"].values():
+            row["time_s"] = statistics.median(row["times_s"])
         ref = entry["rows"]["tpict"]["picture"]
         for r, row in entry["rows"].items():
             if r == "tpict":
@@ -132,7 +150,8 @@ def main():
         return fmt % rows[r][key] if r in rows and key in rows[r] else "-"
 
     lines = ["# The paper's tables on our scenes (%dx%d output pixels, %d threads)" % (size, size, a.threads), "",
-             "Table 1: render time (s, including pfilt) and speedup over tpict", "",
+             "Table 1: render time (s, including pfilt; cached cases: median of %d runs) and speedup over tpict" % a.repeat,
+             "",
              "| scene | " + " | ".join(label.get(r, r) for r in cols) + " | " +
              " | ".join("speedup " + label.get(r, r) for r in cols if r != "tpict") + " |",
              "|---" * (1 + len(cols) + len(cols) - 1) + "|"]

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""Sampling error of apict and capict against tpict, with the irradiance
+cache taken out of the comparison.
+
+Two renders with a cache differ mostly by the cache (its records depend on
+the order in which pixels ask for them: two tpict runs differ visibly on
+15-80% of the pixels, Table 2 of paper_tables.py), which hides how much
+error the adaptive samplers add. Here every renderer starts from a copy of
+one cache file made by a first tpict run (-af), so only sampling differs;
+the case without a cache (cornell -aa 0) is compared directly. The scenes,
+options and reductions are paper_tables.py's; the picture each renderer is
+compared with is the seeded tpict's.
+
+  bench/sampling_error.py [--quick] [--size N] [--out DIR] [--scenes a,b] [--threads N]
+
+Writes OUT/sampling_error.md (relative RMSE and VDP per renderer) and
+OUT/sampling_error.json. --quick renders 64x64-pixel outputs (a smoke test).
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import paper_tables as pt  # noqa: E402  (the cases, the render and pfilt pipeline)
+
+ROOT = pt.ROOT
+RENDERERS = ["tpict", "apict", "capict"]
+
+
+def compare(test, ref):
+    pcompare = os.path.join(ROOT, "build", "pcompare", "pcompare")
+    res = subprocess.run([pcompare, test, ref], capture_output=True, text=True)
+    if res.returncode not in (0, 1):
+        raise SystemExit("sampling_error: pcompare failed: " + res.stderr)
+    rmse = float(re.search(r"rel_rmse=([0-9.eE+-]+)", res.stdout).group(1))
+    vdp = float(re.search(r"vdp_visible=([0-9.]+)%", res.stdout).group(1))
+    return rmse, vdp
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "sampling_error"))
+    ap.add_argument("--scenes", default=",".join(c[0] for c in pt.CASES))
+    ap.add_argument("--threads", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"))
+    ap.add_argument("--size", type=int, default=0, help="output pixels across (default 512, --quick 64)")
+    a = ap.parse_args()
+    size = a.size or (64 if a.quick else 512)
+    os.makedirs(a.out, exist_ok=True)
+    wanted = set(a.scenes.split(","))
+    binaries = {r: os.path.join(ROOT, "build", "engine", "programs", r) for r in RENDERERS}
+    for r, b in binaries.items():
+        if not os.access(b, os.X_OK):
+            raise SystemExit("sampling_error: build %s first" % r)
+
+    figures = {"size": size, "threads": a.threads, "scenes": {}}
+    for case, folder, opts, cells in pt.CASES:
+        if case not in wanted:
+            continue
+        scene_dir = os.path.join(a.shared, "scenes", folder)
+        if not os.path.isdir(scene_dir):
+            print("sampling_error: no scene folder %s: skipped" % scene_dir)
+            sys.exit(77)
+        cached = "-aa" not in opts or opts[opts.index("-aa") + 1] not in ("0", "0.0")
+        fill = os.path.join(a.out, case + "_fill.amb")
+        if cached:
+            if os.path.exists(fill):
+                os.remove(fill)
+            pt.run_render(binaries["tpict"], scene_dir, folder, opts, cells, size, a.threads,
+                          os.path.join(a.out, case + "_fill.hdr"), ["-af", fill])
+        rows = {}
+        for r in RENDERERS:
+            extra = []
+            if cached:
+                own = os.path.join(a.out, "%s_%s.amb" % (case, r))
+                shutil.copyfile(fill, own)
+                extra = ["-af", own]
+            pic = os.path.join(a.out, "%s_%s.hdr" % (case, r))
+            t = pt.run_render(binaries[r], scene_dir, folder, opts, cells, size, a.threads, pic, extra)
+            rows[r] = {"picture": pic, "time_s": round(t, 3)}
+            print("%-13s %-7s %7.2f s" % (case, r, t), flush=True)
+        for r in ("apict", "capict"):
+            rows[r]["rel_rmse"], rows[r]["vdp_percent"] = compare(rows[r]["picture"], rows["tpict"]["picture"])
+        figures["scenes"][case] = {"options": " ".join(opts), "shared_cache": cached, "rows": rows}
+
+    lines = ["# Sampling error against tpict (%dx%d output pixels, %d threads)" % (size, size, a.threads), "",
+             "Every renderer starts from a copy of one irradiance cache (cornell_noic: no cache), so only",
+             "sampling differs. Relative RMSE of luminance and VDP (% of pixels visibly different).", "",
+             "| scene | apict rel RMSE | capict rel RMSE | apict VDP % | capict VDP % | apict s | capict s | tpict s |",
+             "|---|---|---|---|---|---|---|---|"]
+    for case, e in figures["scenes"].items():
+        rw = e["rows"]
+        lines.append("| %s | %.4f | %.4f | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
+            case, rw["apict"]["rel_rmse"], rw["capict"]["rel_rmse"], rw["apict"]["vdp_percent"],
+            rw["capict"]["vdp_percent"], rw["apict"]["time_s"], rw["capict"]["time_s"], rw["tpict"]["time_s"]))
+    with open(os.path.join(a.out, "sampling_error.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(a.out, "sampling_error.json"), "w") as f:
+        json.dump(figures, f, indent=1)
+    print("\n".join(lines))
+
+    # Sanity: with only sampling differing, the errors are small.
+    for case, e in figures["scenes"].items():
+        for r in ("apict", "capict"):
+            row = e["rows"][r]
+            assert 0.0 <= row["vdp_percent"] <= 100.0, (case, r, row)
+            assert 0.0 <= row["rel_rmse"] < 0.5, ("sampling error implausibly large", case, r, row)
+
+
+if __name__ == "__main__":
+    main()
