@@ -83,6 +83,15 @@ def vdp(test, ref, png):
     return float(m.group(1)), float(n.group(1))
 
 
+def write_report(out_dir, md_name, json_name, lines, figures):
+    """The markdown tables and the figures as JSON into out_dir; the tables to stdout."""
+    with open(os.path.join(out_dir, md_name), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(out_dir, json_name), "w") as f:
+        json.dump(figures, f, indent=1)
+    print("\n".join(lines))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
@@ -169,11 +178,7 @@ def main():
     if tuned:
         lines += ["", "capict tuned: capict with " + "; ".join("%s `%s`" % (c, " ".join(o)) for c, o in TUNED.items()) +
                   " (other scenes: not run)."]
-    with open(os.path.join(a.out, "tables.md"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    with open(os.path.join(a.out, "figures.json"), "w") as f:
-        json.dump(figures, f, indent=1)
-    print("\n".join(lines))
+    write_report(a.out, "tables.md", "figures.json", lines, figures)
 
     # Sanity: every figure finite and in range; pictures not black.
     for case, e in figures["scenes"].items():

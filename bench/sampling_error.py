@@ -17,7 +17,6 @@ Writes OUT/sampling_error.md (relative RMSE and VDP per renderer) and
 OUT/sampling_error.json. --quick renders 64x64-pixel outputs (a smoke test).
 """
 import argparse
-import json
 import os
 import re
 import shutil
@@ -99,11 +98,7 @@ def main():
         lines.append("| %s | %.4f | %.4f | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
             case, rw["apict"]["rel_rmse"], rw["capict"]["rel_rmse"], rw["apict"]["vdp_percent"],
             rw["capict"]["vdp_percent"], rw["apict"]["time_s"], rw["capict"]["time_s"], rw["tpict"]["time_s"]))
-    with open(os.path.join(a.out, "sampling_error.md"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    with open(os.path.join(a.out, "sampling_error.json"), "w") as f:
-        json.dump(figures, f, indent=1)
-    print("\n".join(lines))
+    pt.write_report(a.out, "sampling_error.md", "sampling_error.json", lines, figures)
 
     # Sanity: with only sampling differing, the errors are small.
     for case, e in figures["scenes"].items():
