@@ -55,6 +55,14 @@ TUNED = {
 }
 
 
+def uses_cache(opts):
+    """Whether a case's options leave rpict's irradiance cache on (-aa > 0)."""
+    for i, o in enumerate(opts[:-1]):
+        if o == "-aa":
+            return float(opts[i + 1]) > 0
+    return True
+
+
 def run_render(binary, scene_dir, name, opts, cells, size, threads, out_path, extra=()):
     cmd = [binary, "-vf", name + ".vf", "-x", str(size * cells), "-y", str(size * cells),
            "-n", str(threads)] + list(opts) + list(extra) + [name + ".rad"]
@@ -124,7 +132,7 @@ def main():
         # every variant `--repeat` times, round-robin, and report the median.
         # The case without a cache does the same work every time and takes
         # minutes: once.
-        rounds = 1 if "-aa" in opts and opts[opts.index("-aa") + 1] == "0" else max(1, a.repeat)
+        rounds = max(1, a.repeat) if uses_cache(opts) else 1
         for k in range(rounds):
             for r in variants:
                 binary = os.path.join(ROOT, "build", "engine", "programs",

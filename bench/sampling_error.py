@@ -7,7 +7,10 @@ the order in which pixels ask for them: two tpict runs differ visibly on
 15-80% of the pixels, Table 2 of paper_tables.py), which hides how much
 error the adaptive samplers add. Here every renderer starts from a copy of
 one cache file made by a first tpict run (-af), so only sampling differs;
-the case without a cache (cornell -aa 0) is compared directly. The scenes,
+the case without a cache (cornell -aa 0) is compared directly. (The
+copies are not frozen: a renderer may still add records where the first run
+made none, in its own order; in our runs the record counts stayed equal
+within a few.) The scenes,
 options and reductions are paper_tables.py's; the picture each renderer is
 compared with is the seeded tpict's.
 
@@ -66,7 +69,7 @@ def main():
         if not os.path.isdir(scene_dir):
             print("sampling_error: no scene folder %s: skipped" % scene_dir)
             sys.exit(77)
-        cached = "-aa" not in opts or opts[opts.index("-aa") + 1] not in ("0", "0.0")
+        cached = pt.uses_cache(opts)
         fill = os.path.join(a.out, case + "_fill.amb")
         if cached:
             if os.path.exists(fill):

@@ -81,16 +81,20 @@ class Grid {
     const size_t i00 = index(x0, y0), i10 = index(x1, y0), i01 = index(x0, y1), i11 = index(x1, y1);
     auto differs = [&](const rad::Color& a, size_t ia, const rad::Color& b, size_t ib) {
       if (region_ && region_[ia] != region_[ib]) return true;
-      if (!floor_ && !noisy_) return bigDifference(a, b, threshold);
+      double allowance = 0.0;
+      if (noisy_) {
+        const double na = noise_[ia], nb = noise_[ib];
+        allowance = noise_multiplier_ * std::sqrt(na * na + nb * nb);
+      }
+      if (!floor_ && allowance == 0.0) return bigDifference(a, b, threshold);
       rad::Color f;
       if (floor_) {
         const rad::Color& fa = floor_[ia];
         const rad::Color& fb = floor_[ib];
         f = rad::Color(std::min(fa[0], fb[0]), std::min(fa[1], fb[1]), std::min(fa[2], fb[2]));
       }
-      if (!noisy_) return bigDifference(a, b, threshold, f);
-      const double na = noise_[ia], nb = noise_[ib];
-      return bigDifference(a, b, threshold, f, noise_multiplier_ * std::sqrt(na * na + nb * nb));
+      if (allowance == 0.0) return bigDifference(a, b, threshold, f);
+      return bigDifference(a, b, threshold, f, allowance);
     };
     bool differ = differs(c00, i00, c10, i10) || differs(c00, i00, c01, i01) || differs(c00, i00, c11, i11) ||
                   differs(c10, i10, c01, i01) || differs(c10, i10, c11, i11) || differs(c01, i01, c11, i11);

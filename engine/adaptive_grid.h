@@ -75,14 +75,17 @@ struct AdaptiveTest {
   // does not force sampling.
   double noise_multiplier = 0.0;
   // Per cell, when given: corners in different regions always differ,
-  // whatever their values (capict: cells whose first hits have different
-  // materials, where a pass's value may be 0 on both sides of an edge that
-  // hides a thin feature between the corners).
+  // whatever their values (capict: cells whose first hits lie on different
+  // surfaces, where a pass's value may be 0 on both sides of an edge that
+  // hides a thin feature between the corners, or its incoming light may
+  // jump).
   const std::uint32_t* region = nullptr;
   // Also test the cells on a square's edges that a neighbouring square has
   // already computed against the ends of their edge (classic adaptive
   // sampling looks at the corners only, and fills a square whose corners
   // agree even when its neighbour found a feature on their shared edge).
+  // The evidence flows one way: from squares of earlier phases (and earlier
+  // sub-squares) to later ones; phase-0 squares see only their corners.
   bool edge_samples = false;
   AdaptiveWorkspace* workspace = nullptr;  // reused storage, when given
 };

@@ -18,6 +18,7 @@ struct Cell {
   Vec3 hit_world = Vec3::Zero();  // first sample's hit point (far hits clipped)
   rad::Color radiance;            // mean radiance of the cell's samples
   int samples = 0;
+  double brightness_squares = 0.0;  // Σ brightness² of the cell's samples
 };
 
 // The sample grid and the frame it is mapped into. Cells are indexed
@@ -61,6 +62,8 @@ class Hemisphere {
     if (!r.traced || !(r.distance_world > kTiny)) return false;
     Cell& c = cell(i, j);
     c.samples = k + 1;
+    const double bs = rad::brightness(r.radiance);
+    c.brightness_squares = (k == 0 ? 0.0 : c.brightness_squares) + bs * bs;
     if (k == 0) {
       const double d = std::min(r.distance_world, settings_.clip_distance_world);
       c.hit_world = query_.point_world + d * sample_ray_.ray.dir_world;
@@ -145,12 +148,14 @@ void Hemisphere::superSample(int count) {
     }
 }
 
-// The variance of mean()'s brightness, estimated from the strata: one
-// sample per stratum varies about as much as two neighbouring strata differ
-// (half their squared difference), a super-sampled stratum's mean by that
-// over its sample count, and the strata are independent. Neighbours also
-// differ by the light's real variation across the hemisphere, so this
-// errs on the high side, never on the low one.
+// The variance of mean()'s brightness, from the strata, which are
+// independent. A super-sampled stratum knows its own spread: its samples'
+// variance over their count. A stratum of one sample varies about as much as
+// it differs from its neighbours (d² / (1 + 1/m) against a neighbour of m
+// samples); neighbours also differ by the light's real variation across the
+// hemisphere, so that part errs high where the variation is sharp (a lamp's
+// edge). Strata whose every ray was refused count as black in the mean and
+// add nothing here.
 double Hemisphere::varianceOfMean() const {
   const int n = n_;
   auto b = [&](int i, int j) { return rad::brightness(cells_[i * n + j].radiance); };
@@ -158,18 +163,25 @@ double Hemisphere::varianceOfMean() const {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       const Cell& c = cells_[i * n + j];
+      if (c.samples >= 2) {
+        const double m = c.samples, mean = b(i, j);
+        sum += std::max(0.0, c.brightness_squares - m * mean * mean) / (m - 1.0) / m;
+        continue;
+      }
       if (c.samples == 0) continue;
-      double d2 = 0.0;
+      double single = 0.0;
       int pairs = 0;
       const int di[4] = {-1, 1, 0, 0}, dj[4] = {0, 0, -1, 1};
       for (int k = 0; k < 4; ++k) {
         const int ii = i + di[k], jj = j + dj[k];
         if (ii < 0 || jj < 0 || ii >= n || jj >= n) continue;
+        const Cell& o = cells_[ii * n + jj];
+        if (o.samples == 0) continue;
         const double d = b(i, j) - b(ii, jj);
-        d2 += d * d;
+        single += d * d / (1.0 + 1.0 / o.samples);
         ++pairs;
       }
-      if (pairs > 0) sum += 0.5 * d2 / pairs / c.samples;
+      if (pairs > 0) sum += single / pairs;
     }
   const double strata = double(n) * n;
   return sum / (strata * strata);

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <optional>
@@ -148,10 +149,13 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
   // components the test is apict's.
   {
     const BufferSampling& s = options.sampling[static_cast<int>(BufferId::direct)];
+    const bool any_breakable = std::any_of(region.begin(), region.end(), [](std::uint32_t r) { return r != 0; });
     AdaptiveTest test{s.spacing, s.threshold};
     test.noise_multiplier = options.noise_multiplier;
-    test.region = region.data();
-    test.edge_samples = true;
+    if (any_breakable) {
+      test.region = region.data();
+      test.edge_samples = true;
+    }
     test.workspace = &workspace;
     AdaptiveResult r = adaptiveSample(w, h, [&](int x, int row) -> CellSample {
       const Cell& c = cells[static_cast<size_t>(row) * w + x];

@@ -6,7 +6,9 @@
 // passes launch their component rays from a cell's first hit, which they
 // make again by re-tracing its primary ray (the same hit, bit for bit).
 // Pass 1 samples the direct pass (direct light, emission, mirror reflection,
-// glass transmission: the non-breakable components) adaptively, as apict does.
+// glass transmission: the non-breakable components) adaptively, as apict does,
+// plus, where the picture has breakable components, AdaptiveTest's surface
+// regions and edge samples (without any, the test is exactly apict's).
 // Pass 2 samples each breakable component (indirect diffuse, indirect
 // specular, indirect glossy, glass reflection) adaptively with its own
 // spacing and threshold, on the component's incoming light, i.e. its radiance

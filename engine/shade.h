@@ -49,9 +49,6 @@ class RayEngine {
   std::optional<PrimaryHit> tracePrimary(const Ray& ray, const Sampler& sampler) const;
   ComponentSample shadeComponents(const PrimaryHit& hit, ComponentMask mask) const;
   std::uint64_t rayCount() const { return ray_count_.total(); }
-  std::int32_t objectMaterial(std::int32_t object) const {
-    return scene_.objects()[static_cast<std::size_t>(object)].material;
-  }
   double sceneSize() const { return scene_size_; }
   const LightSources& lightSources() const { return lights_; }
   // The ambient calculation; null at -ab 0 (or -ad 0), where -av is used.
@@ -67,7 +64,9 @@ class RayEngine {
     double eye_distance = 0;      // path length from the primary's origin to this ray's origin
     int ambient_depth = 0;        // ambient calculations in progress above this ray (rdepth)
     // Where the Monte Carlo variance of this ray's ambient estimates goes
-    // (the first-hit component it contributes to; null: not wanted).
+    // (the first-hit component it contributes to; null: not wanted). Only
+    // estimates at ambient depth 0 add to it: deeper ones' noise is in the
+    // spread of the samples above them.
     double* noise_sink = nullptr;
   };
   struct Result {

@@ -41,8 +41,6 @@ ComponentSample Tracer::shadeComponents(const PrimaryHit& hit, ComponentMask mas
   return impl_->engine.shadeComponents(hit, mask);
 }
 
-std::int32_t Tracer::hitMaterial(const PrimaryHit& hit) const { return impl_->engine.objectMaterial(hit.hit.object); }
-
 std::uint64_t Tracer::rayCount() const { return impl_->engine.rayCount(); }
 Tracer::AmbientStats Tracer::ambientStats() const {
   const AmbientCalculator* a = impl_->engine.ambientCalculator();

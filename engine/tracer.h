@@ -136,9 +136,6 @@ class Tracer {
   // shadeComponents(hit, kAllComponents).radiance equals traceComponents() of
   // the same ray and sampler, component by component, bit for bit.
   ComponentSample shadeComponents(const PrimaryHit& hit, ComponentMask mask) const;
-  // The index of the material that shades a recorded first hit (among the
-  // scene's modifiers; negative for void).
-  std::int32_t hitMaterial(const PrimaryHit& hit) const;
 
   // Number of rays traced so far by all threads (for -t progress reports).
   std::uint64_t rayCount() const;
