@@ -64,7 +64,7 @@ TEST(AdaptiveGrid, NoiseAllowanceSparesNoiseButNotEdges) {
   const int w = 81, h = 41;
   constexpr float kSd = 0.06f;
   const auto grain = [](int x, int y) {
-    std::uint32_t u = static_cast<std::uint32_t>(x * 73856093) ^ static_cast<std::uint32_t>(y * 19349663);
+    std::uint32_t u = static_cast<std::uint32_t>(x) * 73856093u ^ static_cast<std::uint32_t>(y) * 19349663u;
     u = (u ^ (u >> 13)) * 0x5bd1e995u;
     u ^= u >> 15;
     return (static_cast<float>(u % 10000) / 10000.f - 0.5f) * kSd * 3.4641f;  // uniform, sd kSd
