@@ -111,18 +111,17 @@ Sampler& componentStream(const Split* split, ComponentId id, Sampler& sampler, S
   return storage;
 }
 
-// At a first hit, the child rays of component `id` send the Monte Carlo
-// variance of what they gather to that component (below it they inherit
-// their parent's sink through spawn()).
-void routeNoise(const Split* split, ComponentId id, Path& child) {
-  if (split) child.noise_sink = split->variance ? &(*split->variance)[static_cast<std::size_t>(id)] : nullptr;
-}
-
-// The sink of an ambient estimate made at this hit for component `id`.
+// Where the Monte Carlo variance gathered for component `id` at this hit
+// goes: at a first hit the component's slot, below it the path's own sink.
 double* noiseSink(const Split* split, ComponentId id, const Path& path) {
   if (!split) return path.noise_sink;
   return split->variance ? &(*split->variance)[static_cast<std::size_t>(id)] : nullptr;
 }
+
+// At a first hit, the child rays of component `id` send the variance of what
+// they gather to that component (below it they keep their parent's sink,
+// copied by spawn()).
+void routeNoise(const Split* split, ComponentId id, Path& child) { child.noise_sink = noiseSink(split, id, child); }
 
 // tracePrimary(): the first shaded hit is reached; record where it is and
 // what path arrived there (shadeComponents() resumes from exactly this).
