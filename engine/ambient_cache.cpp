@@ -286,20 +286,34 @@ double AmbientCache::sumNode(const Node& node, const Vec3& corner, double size, 
     // Children first, each searched when P lies in its cube grown by one
     // child size on every side (records reach at most half a node beyond).
     // Children out of reach of all their records are skipped (Node::reach).
+    // Per axis, the low and the high child give P one interval test and one
+    // distance each; the eight children combine them. Testing the children
+    // one by one, axis by axis, was mostly mispredicted branches.
     const double half = size * 0.5;
-    for (int i = 0; i < 8; ++i) {
+    unsigned visit = 0xffu;
+    double out2_low[3], out2_high[3];
+    constexpr unsigned kHighSide[3] = {0xaau, 0xccu, 0xf0u};  // children with bit a set
+    for (int a = 0; a < 3; ++a) {
+      const double t = ctx.p[a] - corner[a];
+      const unsigned low_ok = t >= -half && t <= 2.0 * half;
+      const unsigned high_ok = t >= 0.0 && t <= 3.0 * half;
+      visit &= (high_ok * kHighSide[a]) | (low_ok * (~kHighSide[a] & 0xffu));
+      const double out_low = std::max(0.0, std::max(-t, t - half));
+      const double out_high = std::max(0.0, std::max(half - t, t - 2.0 * half));
+      out2_low[a] = out_low * out_low;
+      out2_high[a] = out_high * out_high;
+    }
+    for (; visit; visit &= visit - 1) {
+      const int i = __builtin_ctz(visit);
       const double reach = kids[i].reach.load(std::memory_order_acquire);
       if (reach < 0.0) continue;  // empty subtree
+      const double out2 = (i & 1 ? out2_high[0] : out2_low[0]) + (i & 2 ? out2_high[1] : out2_low[1]) +
+                          (i & 4 ? out2_high[2] : out2_low[2]);
+      if (out2 > reach * reach) continue;
       Vec3 child = corner;
-      bool inside = true;
-      double out2 = 0.0;
-      for (int a = 0; a < 3 && inside; ++a) {
+      for (int a = 0; a < 3; ++a)
         if (i & (1 << a)) child[a] += half;
-        inside = ctx.p[a] >= child[a] - half && ctx.p[a] <= child[a] + 2.0 * half;
-        const double out = std::max(0.0, std::max(child[a] - ctx.p[a], ctx.p[a] - (child[a] + half)));
-        out2 += out * out;
-      }
-      if (inside && out2 <= reach * reach) wsum += sumNode(kids[i], child, half, ctx, sum);
+      wsum += sumNode(kids[i], child, half, ctx, sum);
     }
     // Finer records suffice: skip this node's coarse ones (as Radiance).
     if (wsum >= 0.05 && half * ctx.accuracy > ctx.min_radius) return wsum;
