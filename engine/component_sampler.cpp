@@ -180,7 +180,6 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
 
   // Pass 2: each breakable component on its incoming light. The scratch
   // buffers are made once: fresh pages cost the kernel a clearing each.
-  rad::LargeBuffer<rad::Color> exact(n);  // the radiance of the cells a pass traced
   rad::LargeBuffer<rad::Color> floor(n);
   for (int k = 0; k < 4; ++k) {
     const ComponentId comp = kBreakable[k];
@@ -217,20 +216,22 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
       const size_t i = static_cast<size_t>(row) * w + x;
       const Cell& c = cells[i];
       const rad::Color& coef = c.coefficient[k];
-      if (!c.hit || !anyPositive(coef)) {
-        exact[i] = rad::Color{};  // the buffer holds an earlier pass's values
-        return rad::Color{};
-      }
+      if (!c.hit || !anyPositive(coef)) return rad::Color{};
       const ComponentSample sample = tracer.shadeComponents(firstHit(tracer, image, x, row), componentBit(comp));
       const rad::Color& radiance = sample.radiance.radiance[index(comp)];
-      exact[i] = radiance;
+      // A traced cell's radiance goes into the picture as traced (each cell
+      // is traced at most once a pass, so each still gets one sum a pass, in
+      // the tracer's component order).
+      if (options.keep_buffers) out.radiance[b][i] = radiance;
+      out.composite[i] += radiance;
       // The noise in the same incoming-light units as the value.
-      const double b = rad::brightness(coef);
-      const double sd = b > 0 ? std::sqrt(sample.variance[index(comp)]) / b : 0.0;
+      const double coef_brightness = rad::brightness(coef);
+      const double sd = coef_brightness > 0 ? std::sqrt(sample.variance[index(comp)]) / coef_brightness : 0.0;
       return {divideChannels(radiance, coef), static_cast<float>(sd)};
     }, test);
     tbb::parallel_for(size_t{0}, n, [&](size_t i) {
-      const rad::Color v = r.sampled[i] ? exact[i] : multiplyChannels(r.value[i], cells[i].coefficient[k]);
+      if (r.sampled[i] || !cells[i].hit || !anyPositive(cells[i].coefficient[k])) return;
+      const rad::Color v = multiplyChannels(r.value[i], cells[i].coefficient[k]);
       if (options.keep_buffers) out.radiance[b][i] = v;
       out.composite[i] += v;
     });
