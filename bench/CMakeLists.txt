@@ -11,3 +11,7 @@ target_compile_definitions(scene_parse_bench PRIVATE CAPICT_BENCH_DIR="${CMAKE_C
 add_executable(geometry_bench geometry_bench.cpp)
 target_link_libraries(geometry_bench PRIVATE engine benchmark::benchmark)
 target_compile_definitions(geometry_bench PRIVATE CAPICT_SHARED_DIR="${CAPICT_SHARED_DIR}")
+
+# Irradiance-cache lookups per second (synthetic room, or AMBIENT_BENCH_FILE).
+add_executable(ambient_cache_bench ambient_cache_bench.cpp)
+target_link_libraries(ambient_cache_bench PRIVATE engine benchmark::benchmark)

@@ -303,6 +303,7 @@ double AmbientCache::sumNode(const Node& node, const Vec3& corner, double size, 
       out2_low[a] = out_low * out_low;
       out2_high[a] = out_high * out_high;
     }
+    unsigned search = 0;
     for (; visit; visit &= visit - 1) {
       const int i = __builtin_ctz(visit);
       const double reach = kids[i].reach.load(std::memory_order_acquire);
@@ -310,6 +311,15 @@ double AmbientCache::sumNode(const Node& node, const Vec3& corner, double size, 
       const double out2 = (i & 1 ? out2_high[0] : out2_low[0]) + (i & 2 ? out2_high[1] : out2_low[1]) +
                           (i & 4 ? out2_high[2] : out2_low[2]);
       if (out2 > reach * reach) continue;
+      search |= 1u << i;
+      // The walk is bound by cache misses on nodes and chunks: ask for the
+      // next ones before descending into the first.
+      __builtin_prefetch(kids[i].chunks.load(std::memory_order_relaxed));
+      __builtin_prefetch(kids[i].kids.load(std::memory_order_relaxed));
+    }
+    __builtin_prefetch(node.chunks.load(std::memory_order_relaxed));
+    for (; search; search &= search - 1) {
+      const int i = __builtin_ctz(search);
       Vec3 child = corner;
       for (int a = 0; a < 3; ++a)
         if (i & (1 << a)) child[a] += half;
