@@ -14,15 +14,17 @@ within a few.) The scenes,
 options and reductions are paper_tables.py's; the picture each renderer is
 compared with is the seeded tpict's.
 
-  bench/sampling_error.py [--quick] [--size N] [--out DIR] [--scenes a,b] [--threads N]
+  bench/sampling_error.py [--quick] [--size N] [--out DIR] [--scenes a,b] [--threads N] [--repeat N]
 
-Writes OUT/sampling_error.md (relative RMSE and VDP per renderer) and
+Writes OUT/sampling_error.md (relative RMSE, VDP, times and speedups over
+tpict per renderer; cached cases timed as the median of --repeat runs) and
 OUT/sampling_error.json. --quick renders 64x64-pixel outputs (a smoke test).
 """
 import argparse
 import os
 import re
 import shutil
+import statistics
 import subprocess
 import sys
 
@@ -52,8 +54,10 @@ def main():
     ap.add_argument("--threads", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"))
     ap.add_argument("--size", type=int, default=0, help="output pixels across (default 512, --quick 64)")
+    ap.add_argument("--repeat", type=int, default=0, help="runs per renderer of the cached cases (default 3, --quick 1)")
     a = ap.parse_args()
     size = a.size or (64 if a.quick else 512)
+    a.repeat = a.repeat or (1 if a.quick else 3)
     os.makedirs(a.out, exist_ok=True)
     wanted = set(a.scenes.split(","))
     binaries = {r: os.path.join(ROOT, "build", "engine", "programs", r) for r in RENDERERS}
@@ -77,30 +81,42 @@ def main():
             pt.run_render(binaries["tpict"], scene_dir, folder, opts, cells, size, a.threads,
                           os.path.join(a.out, case + "_fill.hdr"), ["-af", fill])
         rows = {}
-        for r in RENDERERS:
-            extra = []
-            if cached:
-                own = os.path.join(a.out, "%s_%s.amb" % (case, r))
-                shutil.copyfile(fill, own)
-                extra = ["-af", own]
-            pic = os.path.join(a.out, "%s_%s.hdr" % (case, r))
-            t = pt.run_render(binaries[r], scene_dir, folder, opts, cells, size, a.threads, pic, extra)
-            rows[r] = {"picture": pic, "time_s": round(t, 3)}
-            print("%-13s %-7s %7.2f s" % (case, r, t), flush=True)
+        # As paper_tables: --repeat rounds, round-robin, median time (the
+        # case without a cache once); pictures from the first round.
+        rounds = max(1, a.repeat) if cached else 1
+        for k in range(rounds):
+            for r in RENDERERS:
+                extra = []
+                if cached:
+                    own = os.path.join(a.out, "%s_%s.amb" % (case, r))
+                    shutil.copyfile(fill, own)
+                    extra = ["-af", own]
+                pic = os.path.join(a.out, "%s_%s%s.hdr" % (case, r, "" if k == 0 else "_again"))
+                t = pt.run_render(binaries[r], scene_dir, folder, opts, cells, size, a.threads, pic, extra)
+                row = rows.setdefault(r, {"picture": pic, "times_s": []})
+                row["times_s"].append(round(t, 3))
+                print("%-13s %-7s %7.2f s" % (case, r, t), flush=True)
+        for row in rows.values():
+            row["time_s"] = statistics.median(row["times_s"])
         for r in ("apict", "capict"):
             rows[r]["rel_rmse"], rows[r]["vdp_percent"] = compare(rows[r]["picture"], rows["tpict"]["picture"])
+            rows[r]["speedup"] = round(rows["tpict"]["time_s"] / rows[r]["time_s"], 3)
         figures["scenes"][case] = {"options": " ".join(opts), "shared_cache": cached, "rows": rows}
 
     lines = ["# Sampling error against tpict (%dx%d output pixels, %d threads)" % (size, size, a.threads), "",
              "Every renderer starts from a copy of one irradiance cache (cornell_noic: no cache), so only",
              "sampling differs. Relative RMSE of luminance and VDP (% of pixels visibly different).", "",
-             "| scene | apict rel RMSE | capict rel RMSE | apict VDP % | capict VDP % | apict s | capict s | tpict s |",
-             "|---|---|---|---|---|---|---|---|"]
+             "Times (s, including pfilt; cached cases: median of %d runs) with the cache already filled," % a.repeat,
+             "so the speedups over tpict are the samplers' own.", "",
+             "| scene | apict rel RMSE | capict rel RMSE | apict VDP % | capict VDP % | tpict s | apict s | capict s |"
+             " speedup apict | speedup capict |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for case, e in figures["scenes"].items():
         rw = e["rows"]
-        lines.append("| %s | %.4f | %.4f | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
+        lines.append("| %s | %.4f | %.4f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
             case, rw["apict"]["rel_rmse"], rw["capict"]["rel_rmse"], rw["apict"]["vdp_percent"],
-            rw["capict"]["vdp_percent"], rw["apict"]["time_s"], rw["capict"]["time_s"], rw["tpict"]["time_s"]))
+            rw["capict"]["vdp_percent"], rw["tpict"]["time_s"], rw["apict"]["time_s"], rw["capict"]["time_s"],
+            rw["apict"]["speedup"], rw["capict"]["speedup"]))
     pt.write_report(a.out, "sampling_error.md", "sampling_error.json", lines, figures)
 
     # Sanity: with only sampling differing, the errors are small.
@@ -109,6 +125,7 @@ def main():
             row = e["rows"][r]
             assert 0.0 <= row["vdp_percent"] <= 100.0, (case, r, row)
             assert 0.0 <= row["rel_rmse"] < 0.5, ("sampling error implausibly large", case, r, row)
+            assert row["speedup"] > 0, (case, r, row)
 
 
 if __name__ == "__main__":
