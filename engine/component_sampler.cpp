@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <new>
 #include <optional>
 #include <type_traits>
@@ -45,19 +47,52 @@ constexpr ComponentMask kDirectPass = componentBit(ComponentId::direct) |
 
 int index(ComponentId c) { return static_cast<int>(c); }
 
+// A colour in three bfloat16s (float's exponent, 8 bits of mantissa, rounded
+// to nearest): a coefficient to within 0.2%, finer than a picture's RGBE
+// steps (0.4-0.8%), in 6 bytes instead of 12. Pass 0 keeps four per cell,
+// and the first touch of their pages (the kernel clearing them) cost pass 0
+// more than its rays did: at 1536x1536, float cells took 151 MB.
+struct PackedColor {
+  std::array<std::uint16_t, 3> bits{};
+
+  static PackedColor pack(const rad::Color& c) {
+    PackedColor p;
+    for (int i = 0; i < 3; ++i) {
+      std::uint32_t u;
+      std::memcpy(&u, &c.c[i], sizeof u);
+      u += 0x7fffu + ((u >> 16) & 1u);  // round half to even
+      p.bits[i] = static_cast<std::uint16_t>(u >> 16);
+    }
+    return p;
+  }
+  rad::Color unpack() const {
+    rad::Color c;
+    for (int i = 0; i < 3; ++i) {
+      const std::uint32_t u = std::uint32_t{bits[i]} << 16;
+      std::memcpy(&c.c[i], &u, sizeof u);
+    }
+    return c;
+  }
+};
+
 // What pass 0 keeps for every cell: whether the primary ray hit a surface,
-// the radiance of one that escaped (the sky, sources), and the coefficients of
-// the breakable components (compositing needs them everywhere). The hits
-// themselves are not kept: see firstHit().
+// and the coefficients of the breakable components (compositing needs them
+// everywhere), with a bit per component that has one (taken before packing,
+// so that packing never decides whether a cell has a component). The hits
+// themselves are not kept (see firstHit()), nor the radiance of rays that
+// escape (see escapedRadiance()).
 struct Cell {
+  std::array<PackedColor, 4> coefficient{};  // kBreakable order
+  std::uint8_t present = 0;                  // bit k: coefficient[k] > 0 in some channel
   bool hit = false;
-  rad::Color escaped;
-  std::array<rad::Color, 4> coefficient{};  // kBreakable order
+
+  bool has(int k) const { return (present >> k) & 1u; }
+  rad::Color coef(int k) const { return coefficient[k].unpack(); }
 };
 
 // Storage for the cells, constructed by pass 0's threads rather than by one
-// thread up front: on a VM the first touch of ~150 MB of fresh pages is most
-// of the cost (0.25 s serial at 1536x1536).
+// thread up front: on a VM the first touch of fresh pages is the main cost
+// of the 61 MB (at 1536x1536), and it then runs on every core.
 class CellArray {
  public:
   explicit CellArray(size_t n) : n_(n), cells_(rad::LargeBufferAllocator<Cell>().allocate(n)) {}
@@ -83,6 +118,16 @@ PrimaryHit firstHit(const Tracer& tracer, const ImageSetup& image, int x, int ro
   Sampler sampler = cellSampler(image, x, row);
   const auto ray = cellRay(image, x, row, sampler);
   return *tracer.tracePrimary(*ray, sampler);
+}
+
+// The radiance of a cell whose primary ray hit nothing (sky, sources), by the
+// same steps as pass 0's, so with the same random numbers.
+rad::Color escapedRadiance(const Tracer& tracer, const ImageSetup& image, int x, int row) {
+  Sampler sampler = cellSampler(image, x, row);
+  const auto ray = cellRay(image, x, row, sampler);
+  if (!ray) return {};
+  (void)tracer.tracePrimary(*ray, sampler);
+  return tracer.traceComponents(*ray, sampler).total();
 }
 
 bool anyPositive(const rad::Color& c) { return c[0] > 0.f || c[1] > 0.f || c[2] > 0.f; }
@@ -121,15 +166,13 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
       c.hit = primary.has_value();
       if (c.hit) {
         const auto coefficient = tracer.shadeComponents(*primary, 0).coefficient;
-        bool breakable = false;
         for (int k = 0; k < 4; ++k) {
-          c.coefficient[k] = coefficient[index(kBreakable[k])];
-          breakable = breakable || anyPositive(c.coefficient[k]);
+          const rad::Color& coef = coefficient[index(kBreakable[k])];
+          c.coefficient[k] = PackedColor::pack(coef);
+          if (anyPositive(coef)) c.present |= static_cast<std::uint8_t>(1u << k);
         }
         surface[i] = static_cast<std::uint32_t>(primary->hit.object + 1);
-        if (breakable) region[i] = surface[i];
-      } else {
-        c.escaped = tracer.traceComponents(*ray, sampler).total();
+        if (c.present) region[i] = surface[i];
       }
     }
   });
@@ -159,7 +202,7 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
     test.workspace = &workspace;
     AdaptiveResult r = adaptiveSample(w, h, [&](int x, int row) -> CellSample {
       const Cell& c = cells[static_cast<size_t>(row) * w + x];
-      if (!c.hit) return c.escaped;
+      if (!c.hit) return escapedRadiance(tracer, image, x, row);
       const ComponentSample comp = tracer.shadeComponents(firstHit(tracer, image, x, row), kDirectPass);
       rad::Color sum;
       double variance = 0.0;
@@ -189,7 +232,7 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
     // A component no cell's material has costs nothing.
     bool present = false;
     for (size_t i = 0; i < n && !present; ++i) {
-      present = cells[i].hit && anyPositive(cells[i].coefficient[k]);
+      present = cells[i].has(k);
     }
     if (!present) continue;
 
@@ -202,8 +245,8 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
     // between two (a gap between books shows the shelf deep behind them):
     // corners on different surfaces that have the component differ.
     tbb::parallel_for(size_t{0}, n, [&](size_t i) {
-      floor[i] = divideChannels(direct[i], cells[i].coefficient[k]);
-      region[i] = cells[i].hit && anyPositive(cells[i].coefficient[k]) ? surface[i] : 0;
+      floor[i] = divideChannels(direct[i], cells[i].coef(k));
+      region[i] = cells[i].has(k) ? surface[i] : 0;
     });
     const BufferSampling& s = options.sampling[b];
     AdaptiveTest test{s.spacing, s.threshold};
@@ -215,8 +258,8 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
     AdaptiveResult r = adaptiveSample(w, h, [&](int x, int row) -> CellSample {
       const size_t i = static_cast<size_t>(row) * w + x;
       const Cell& c = cells[i];
-      const rad::Color& coef = c.coefficient[k];
-      if (!c.hit || !anyPositive(coef)) return rad::Color{};
+      if (!c.has(k)) return rad::Color{};
+      const rad::Color coef = c.coef(k);
       const ComponentSample sample = tracer.shadeComponents(firstHit(tracer, image, x, row), componentBit(comp));
       const rad::Color& radiance = sample.radiance.radiance[index(comp)];
       // A traced cell's radiance goes into the picture as traced (each cell
@@ -230,8 +273,8 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
       return {divideChannels(radiance, coef), static_cast<float>(sd)};
     }, test);
     tbb::parallel_for(size_t{0}, n, [&](size_t i) {
-      if (r.sampled[i] || !cells[i].hit || !anyPositive(cells[i].coefficient[k])) return;
-      const rad::Color v = multiplyChannels(r.value[i], cells[i].coefficient[k]);
+      if (r.sampled[i] || !cells[i].has(k)) return;
+      const rad::Color v = multiplyChannels(r.value[i], cells[i].coef(k));
       if (options.keep_buffers) out.radiance[b][i] = v;
       out.composite[i] += v;
     });
