@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -154,6 +155,9 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
   rad::LargeBuffer<std::uint32_t> surface(n);
   rad::LargeBuffer<std::uint32_t> region(n);
 
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const Clock::time_point start = Clock::now();
   // Pass 0: the coefficients of every cell.
   tbb::parallel_for(0, h, [&](int row) {
     for (int x = 0; x < w; ++x) {
@@ -179,6 +183,8 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
 
   ComponentBuffers out;
   out.width = w, out.height = h;
+  out.pass_seconds[0] = since(start);
+  Clock::time_point pass_start = Clock::now();
 
   // The grid's buffers, shared by the passes (fresh pages cost a clearing each).
   AdaptiveWorkspace workspace;
@@ -220,6 +226,7 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
   // The composite, summed in the tracer's component order (see
   // Components::total()) as each buffer is made.
   out.composite = out.radiance[static_cast<int>(BufferId::direct)];
+  out.pass_seconds[1 + static_cast<int>(BufferId::direct)] = since(pass_start);
 
   // Pass 2: each breakable component on its incoming light. The scratch
   // buffers are made once: fresh pages cost the kernel a clearing each.
@@ -227,6 +234,7 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
   for (int k = 0; k < 4; ++k) {
     const ComponentId comp = kBreakable[k];
     const int b = k + 1;
+    pass_start = Clock::now();
     if (options.keep_buffers) out.radiance[b].assign(n, rad::Color{});
     out.sampled[b].assign(n, 0);
     // A component no cell's material has costs nothing.
@@ -281,6 +289,7 @@ ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,
     out.samples[b] = r.sampleCount();
     out.sampled[b] = std::move(r.sampled);
     workspace.value = std::move(r.value);
+    out.pass_seconds[1 + b] = since(pass_start);
   }
 
   return out;

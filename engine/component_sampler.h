@@ -64,6 +64,9 @@ struct ComponentBuffers {
   std::array<std::vector<std::uint8_t>, kBufferCount> sampled;      // 1 where the pass traced the cell
   std::array<std::size_t, kBufferCount> samples{};                  // cells traced per buffer
   rad::LargeBuffer<rad::Color> composite;                           // sum of the buffers in order
+  // Wall-clock seconds: [0] pass 0 (every cell's coefficients), [1 + b] the
+  // pass of buffer b, with its share of compositing (0: not run).
+  std::array<double, kBufferCount + 1> pass_seconds{};
 };
 
 ComponentBuffers sampleComponents(const Tracer& tracer, const ImageSetup& image,

@@ -174,6 +174,24 @@ TEST_F(Capict, NoiseAwareTestsSpareMonteCarloNoise) {
   EXPECT_TRUE(bytes(render("capict", "-ab 0 -pn 3")) == bytes(render("capict", "-ab 0")));
 }
 
+TEST_F(Capict, ReportsEachPassWithT) {
+  // -t: a line per pass, whose traced-cell counts are the sample maps'.
+  const std::string cmd = "cd '" + dir_.string() + "' && '" + std::string(RENDER_BIN) +
+                          "/capict' -vp 2 .2 1.5 -vd 0 1 -.1 -vh 70 -vv 55 -x 72 -y 56 -t 100 -om rep room.rad"
+                          " > out.hdr 2> report";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(dir_ / "report");
+  const std::string report((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(report.find("capict: pass 0 (every cell's coefficients): "), std::string::npos) << report;
+  for (const char* buffer : kBuffers) {
+    const rad::Picture map = rad::readPictureFile((dir_ / (std::string("rep_") + buffer + "_samples.hdr")).string());
+    size_t traced = 0;
+    for (const auto& c : map.pixels) traced += c[0] > 0.5f;
+    const std::string line = std::string("capict: ") + buffer + " pass: " + std::to_string(traced) + " cells traced (";
+    EXPECT_NE(report.find(line), std::string::npos) << line << "\n" << report;
+  }
+}
+
 TEST_F(Capict, BadOptionsAreRefused) {
   const std::string base = "cd '" + dir_.string() + "' && '" + std::string(RENDER_BIN) + "/capict' ";
   EXPECT_NE(std::system((base + "-psa 0 room.rad > o1 2> e1").c_str()), 0);

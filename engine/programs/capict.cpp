@@ -13,6 +13,7 @@
 //   -oc prefix       each buffer as prefix_NAME.hdr (they sum to the composite)
 //   -oe file.exr     one EXR: composite, a layer per buffer, samples.NAME maps
 //   -om prefix       sample maps prefix_NAME_samples.hdr: 1 where traced, 0 where interpolated
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -100,6 +101,16 @@ int main(int argc, char** argv) {
     const engine::ImageSetup& image = session.image();
     opts.sampling.keep_buffers = !opts.components_prefix.empty() || !opts.exr_path.empty();
     const engine::ComponentBuffers buffers = engine::sampleComponents(session.tracer(), image, opts.sampling);
+    if (pic.report_interval_s > 0) {
+      // With -t, where the time went: what bench figures and -ps/-pt tuning need.
+      const double cells = static_cast<double>(image.xres) * image.yres;
+      std::fprintf(stderr, "capict: pass 0 (every cell's coefficients): %.2f s\n", buffers.pass_seconds[0]);
+      for (int b = 0; b < engine::kBufferCount; ++b)
+        if (buffers.pass_seconds[1 + b] > 0)
+          std::fprintf(stderr, "capict: %s pass: %zu cells traced (%.1f%%), %.2f s\n",
+                       engine::bufferName(static_cast<engine::BufferId>(b)), buffers.samples[b],
+                       100.0 * buffers.samples[b] / cells, buffers.pass_seconds[1 + b]);
+    }
 
     // The component files first, each complete or not at all.
     const rad::Header header = session.outputHeader();
