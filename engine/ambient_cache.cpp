@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <mutex>
 #include <new>
 #include <numbers>
 
@@ -91,20 +93,21 @@ bool extrapolateAmbient(const AmbientRecord& rec, const Vec3& p_world, const Vec
 
 // A node's records live in chunks: small append-only arrays, newest chunk
 // first. Each slot keeps the fields of the cheap first tests (position, the
-// squared reach aa*r1 in doubles, level and weight) inline in the chunk,
-// apart from the full record, so a lookup scans a compact array instead of
-// chasing a list of whole records. A writer claims a slot by fetch_add,
-// fills it and publishes it by a release store of its `ready` flag; readers
-// skip slots not yet ready. Chunks are pushed by one compare-and-swap and
-// never change their `older` link.
+// squared reach aa*r1, level and weight) and a pointer to the full record
+// (stored once, in the cache's pool), so a lookup scans a compact array. A
+// writer claims a slot by fetch_add, fills it and publishes it by a release
+// store of its `ready` flag; readers skip slots not yet ready. Chunks are
+// pushed by one compare-and-swap and never change their `older` link.
+struct AmbientCache::Slot {
+  double reach2 = 0;  // (aa^2 * r1) * r1, as the distance test computes it
+  const AmbientRecord* record = nullptr;
+  std::array<float, 3> position{};  // the record's, as stored
+  int level = 0;
+  float weight = 0.f;
+  std::atomic<bool> ready{false};
+};
+
 struct AmbientCache::Chunk {
-  struct Slot {
-    double x = 0, y = 0, z = 0;
-    double reach2 = 0;  // (aa^2 * r1) * r1, as the distance test computes it
-    int level = 0;
-    float weight = 0.f;
-    std::atomic<bool> ready{false};
-  };
   static Chunk* make(int cap, const Chunk* older) {
     static_assert(sizeof(Chunk) % alignof(Slot) == 0, "slots follow the header");
     void* mem = ::operator new(sizeof(Chunk) + cap * sizeof(Slot));
@@ -119,55 +122,33 @@ struct AmbientCache::Chunk {
   }
   Slot* slots() { return reinterpret_cast<Slot*>(this + 1); }
   const Slot* slots() const { return reinterpret_cast<const Slot*>(this + 1); }
-  std::size_t bytes() const { return sizeof(Chunk) + capacity * (sizeof(Slot) + sizeof(AmbientRecord)); }
-  void fill(int i, const Slot& hot, const AmbientRecord& record, std::memory_order order) {
+  std::size_t bytes() const { return sizeof(Chunk) + capacity * sizeof(Slot); }
+  void fill(int i, const Slot& hot, std::memory_order order) {
     Slot& s = slots()[i];
-    s.x = hot.x, s.y = hot.y, s.z = hot.z, s.reach2 = hot.reach2, s.level = hot.level, s.weight = hot.weight;
-    records[i] = record;
+    s.reach2 = hot.reach2, s.record = hot.record, s.position = hot.position;
+    s.level = hot.level, s.weight = hot.weight;
     s.ready.store(true, order);
   }
 
   const int capacity;
   const Chunk* const older;
   std::atomic<int> claimed{0};  // may run past capacity when writers race for the last slot
-  AmbientRecord* const records;
 
  private:
-  Chunk(int cap, const Chunk* older_chunk) : capacity(cap), older(older_chunk), records(new AmbientRecord[cap]) {}
-  ~Chunk() { delete[] records; }
+  Chunk(int cap, const Chunk* older_chunk) : capacity(cap), older(older_chunk) {}
+  ~Chunk() = default;
 };
 
+// A node holds a slot for every record of its level whose reuse region
+// (the sphere of radius aa*r1) overlaps its cube, so that a lookup only
+// walks the path of nodes that contain P, one per level. (Radiance keeps a
+// record in one node and searches the neighbours of every node on the way
+// down; on our caches that walk was mostly cache misses: 26 nodes and 30
+// chunks a lookup on the library's cache against ~10 and ~10 now.)
 struct AmbientCache::Node {
-  std::atomic<Node*> kids{nullptr};          // a block of 8, published once
-  std::atomic<Chunk*> chunks{nullptr};       // newest chunk first
-  // How far beyond this node's cube any record of its subtree can reach
-  // (an upper bound on aa*r1 plus the record's distance outside the cube);
-  // negative while the subtree is empty. Only grows. A lookup farther than
-  // this from the cube skips the subtree: every record there would fail the
-  // distance test, so the sums are unchanged.
-  std::atomic<double> reach{-1.0};
+  std::atomic<Node*> kids{nullptr};     // a block of 8, published once
+  std::atomic<Chunk*> chunks{nullptr};  // newest chunk first
 };
-
-namespace {
-
-void raiseReach(std::atomic<double>& reach, double value) {
-  double old = reach.load(std::memory_order_relaxed);
-  while (old < value && !reach.compare_exchange_weak(old, value, std::memory_order_release, std::memory_order_relaxed)) {
-  }
-}
-
-// Distance from p to the cube [corner, corner + size]^3 (0 inside).
-double cubeDistance(const Vec3& p, const Vec3& corner, double size) {
-  double d2 = 0.0;
-  for (int a = 0; a < 3; ++a) {
-    const double below = corner[a] - p[a], above = p[a] - (corner[a] + size);
-    const double out = std::max(0.0, std::max(below, above));
-    d2 += out * out;
-  }
-  return std::sqrt(d2);
-}
-
-}  // namespace
 
 struct LookupContext {
   Vec3 p, side_normal, shading_normal;
@@ -180,6 +161,7 @@ struct LookupContext {
 
 namespace {
 constexpr int kFirstChunk = 2, kMaxChunk = 64;  // capacities double from 2 up to 64
+constexpr int kMaxDepth = 60;                   // levels of the tree (2^-60 of the cube: never reached)
 }  // namespace
 
 AmbientCache::AmbientCache(const Vec3& cube_min_world, double cube_size_world, double accuracy,
@@ -209,62 +191,91 @@ AmbientCache::~AmbientCache() {
   delete root_;
 }
 
-void AmbientCache::insert(const AmbientRecord& record) {
-  // Descend while a child cube still holds the record's whole reuse region
-  // (Radiance's avinsert: node size/2 > r1 × aa), creating nodes as needed.
-  Node* node = root_;
-  Vec3 corner = cube_min_world_;
-  double size = cube_size_world_;
-  const Vec3 pos = record.position();
-  const double aa2 = accuracy_ * accuracy_;
-  const double reach2 = aa2 * record.radius_world[1] * record.radius_world[1];
-  // Margins cover rounding in the reach and in the lookup's cube distances.
-  const double reach = std::sqrt(reach2) * (1.0 + 1e-9) + 1e-9 * cube_size_world_;
-  raiseReach(root_->reach, reach + cubeDistance(pos, corner, size));
-  while (size * 0.5 > record.radius_world[1] * accuracy_) {
-    Node* kids = node->kids.load(std::memory_order_acquire);
-    if (!kids) {
-      Node* fresh = new Node[8];
-      if (node->kids.compare_exchange_strong(kids, fresh, std::memory_order_acq_rel, std::memory_order_acquire)) {
-        kids = fresh;
-        node_blocks_.fetch_add(1, std::memory_order_relaxed);
-      } else {
-        delete[] fresh;  // another thread won; `kids` now holds its block
-      }
+AmbientCache::Node& AmbientCache::child(Node& node, int branch) const {
+  Node* kids = node.kids.load(std::memory_order_acquire);
+  if (!kids) {
+    Node* fresh = new Node[8];
+    if (node.kids.compare_exchange_strong(kids, fresh, std::memory_order_acq_rel, std::memory_order_acquire)) {
+      kids = fresh;
+      node_blocks_.fetch_add(1, std::memory_order_relaxed);
+    } else {
+      delete[] fresh;  // another thread won; `kids` now holds its block
     }
-    size *= 0.5;
-    int branch = 0;
-    for (int i = 0; i < 3; ++i)
-      if (pos[i] > corner[i] + size) {
-        corner[i] += size;
-        branch |= 1 << i;
-      }
-    node = &kids[branch];
-    raiseReach(node->reach, reach + cubeDistance(pos, corner, size));
   }
-  Chunk::Slot hot;
-  hot.x = pos.x(), hot.y = pos.y(), hot.z = pos.z(), hot.reach2 = reach2;
-  hot.level = record.level, hot.weight = record.weight;
-  Chunk* chunk = node->chunks.load(std::memory_order_acquire);
+  return kids[branch];
+}
+
+void AmbientCache::append(Node& node, const Slot& hot) const {
+  Chunk* chunk = node.chunks.load(std::memory_order_acquire);
   for (;;) {
     if (chunk) {
       const int slot = chunk->claimed.fetch_add(1, std::memory_order_relaxed);
       if (slot < chunk->capacity) {
-        chunk->fill(slot, hot, record, std::memory_order_release);
-        break;
+        chunk->fill(slot, hot, std::memory_order_release);
+        return;
       }
     }
     // Full (or none yet): push a fresh chunk holding the record in slot 0.
     const int cap = chunk ? std::min(kMaxChunk, 2 * chunk->capacity) : kFirstChunk;
     Chunk* fresh = Chunk::make(cap, chunk);
     fresh->claimed.store(1, std::memory_order_relaxed);
-    fresh->fill(0, hot, record, std::memory_order_relaxed);
-    if (node->chunks.compare_exchange_strong(chunk, fresh, std::memory_order_acq_rel, std::memory_order_acquire)) {
+    fresh->fill(0, hot, std::memory_order_relaxed);
+    if (node.chunks.compare_exchange_strong(chunk, fresh, std::memory_order_acq_rel, std::memory_order_acquire)) {
       chunk_bytes_.fetch_add(fresh->bytes(), std::memory_order_relaxed);
-      break;
+      return;
     }
     Chunk::destroy(fresh);  // another writer pushed first; `chunk` now holds its chunk
   }
+}
+
+void AmbientCache::insert(const AmbientRecord& record) {
+  const AmbientRecord* stored;
+  {
+    // The pool never moves a record (a deque grows at the end); readers
+    // reach records only through published slots.
+    std::lock_guard<std::mutex> lock(pool_mutex_);
+    pool_.push_back(record);
+    stored = &pool_.back();
+  }
+  // The record's level in the tree: the smallest node whose half is no more
+  // than its reach (Radiance's avinsert: descend while size/2 > r1 × aa).
+  const double aa2 = accuracy_ * accuracy_;
+  const double reach2 = aa2 * record.radius_world[1] * record.radius_world[1];
+  int depth = 0;
+  double size = cube_size_world_;
+  while (depth < kMaxDepth && size * 0.5 > record.radius_world[1] * accuracy_) {
+    size *= 0.5;
+    ++depth;
+  }
+  // The nodes of that level that the reuse region's box overlaps (2 or 3 per
+  // axis), found by integer coordinates. The margin covers rounding here and
+  // in the lookup's walk, which picks children by comparisons: a copy too
+  // many costs a slot, one too few a missed record.
+  const Vec3 pos = record.position();
+  const double reach = std::sqrt(reach2) * (1.0 + 1e-9) + 1e-7 * cube_size_world_;
+  const std::int64_t cells = std::int64_t{1} << depth;
+  std::array<std::int64_t, 3> lo{}, hi{};
+  for (int a = 0; a < 3; ++a) {
+    auto cell = [&](double x) {
+      const double c = std::floor((x - cube_min_world_[a]) / size);
+      return static_cast<std::int64_t>(std::clamp(c, 0.0, static_cast<double>(cells - 1)));
+    };
+    lo[a] = cell(pos[a] - reach);
+    hi[a] = cell(pos[a] + reach);
+  }
+  Slot hot;
+  hot.reach2 = reach2, hot.record = stored, hot.position = record.position_world;
+  hot.level = record.level, hot.weight = record.weight;
+  for (std::int64_t ix = lo[0]; ix <= hi[0]; ++ix)
+    for (std::int64_t iy = lo[1]; iy <= hi[1]; ++iy)
+      for (std::int64_t iz = lo[2]; iz <= hi[2]; ++iz) {
+        Node* node = root_;
+        for (int d = depth - 1; d >= 0; --d) {
+          const int branch = static_cast<int>(((ix >> d) & 1) | (((iy >> d) & 1) << 1) | (((iz >> d) & 1) << 2));
+          node = &child(*node, branch);
+        }
+        append(*node, hot);
+      }
   records_.fetch_add(1, std::memory_order_relaxed);
 }
 
@@ -276,73 +287,58 @@ double AmbientCache::interpolate(const Vec3& p_world, const Vec3& side_normal, c
   if (ray_weight < 0.6) max_angle = (max_angle - std::numbers::pi / 2) * std::pow(ray_weight, 0.13) + std::numbers::pi / 2;
   const LookupContext ctx{p_world,  side_normal, shading_normal,    ambient_depth,
                           ray_weight, max_angle, accuracy_, min_radius_world_};
-  return sumNode(*root_, cube_min_world_, cube_size_world_, ctx, sum);
+  // The path of nodes holding P, root first; outside the cube, the nearest
+  // cell (comparisons clamp), where the copies of any record reaching P are.
+  std::array<const Node*, kMaxDepth + 1> path;
+  std::array<double, kMaxDepth + 1> half_size;
+  int levels = 0;
+  const Node* node = root_;
+  Vec3 corner = cube_min_world_;
+  double size = cube_size_world_;
+  for (;;) {
+    path[levels] = node;
+    half_size[levels] = size * 0.5;
+    ++levels;
+    const Node* kids = node->kids.load(std::memory_order_acquire);
+    if (!kids || levels > kMaxDepth) break;
+    size *= 0.5;
+    int branch = 0;
+    for (int a = 0; a < 3; ++a)
+      if (p_world[a] > corner[a] + size) {
+        corner[a] += size;
+        branch |= 1 << a;
+      }
+    node = &kids[branch];
+    __builtin_prefetch(node->chunks.load(std::memory_order_relaxed));
+  }
+  // Finest level first. Once finer records carry weight enough, a node's own
+  // coarse ones are skipped, and so are all above it (as Radiance).
+  double wsum = 0.0;
+  for (int k = levels - 1; k >= 0; --k) {
+    if (k < levels - 1 && wsum >= 0.05 && half_size[k] * ctx.accuracy > ctx.min_radius) break;
+    wsum += sumNode(*path[k], ctx, sum);
+  }
+  return wsum;
 }
 
-double AmbientCache::sumNode(const Node& node, const Vec3& corner, double size, const LookupContext& ctx,
-                             rad::Color& sum) const {
+double AmbientCache::sumNode(const Node& node, const LookupContext& ctx, rad::Color& sum) const {
   double wsum = 0.0;
-  if (const Node* kids = node.kids.load(std::memory_order_acquire)) {
-    // Children first, each searched when P lies in its cube grown by one
-    // child size on every side (records reach at most half a node beyond).
-    // Children out of reach of all their records are skipped (Node::reach).
-    // Per axis, the low and the high child give P one interval test and one
-    // distance each; the eight children combine them. Testing the children
-    // one by one, axis by axis, was mostly mispredicted branches.
-    const double half = size * 0.5;
-    unsigned visit = 0xffu;
-    double out2_low[3], out2_high[3];
-    constexpr unsigned kHighSide[3] = {0xaau, 0xccu, 0xf0u};  // children with bit a set
-    for (int a = 0; a < 3; ++a) {
-      const double t = ctx.p[a] - corner[a];
-      const unsigned low_ok = t >= -half && t <= 2.0 * half;
-      const unsigned high_ok = t >= 0.0 && t <= 3.0 * half;
-      visit &= (high_ok * kHighSide[a]) | (low_ok * (~kHighSide[a] & 0xffu));
-      const double out_low = std::max(0.0, std::max(-t, t - half));
-      const double out_high = std::max(0.0, std::max(half - t, t - 2.0 * half));
-      out2_low[a] = out_low * out_low;
-      out2_high[a] = out_high * out_high;
-    }
-    unsigned search = 0;
-    for (; visit; visit &= visit - 1) {
-      const int i = __builtin_ctz(visit);
-      const double reach = kids[i].reach.load(std::memory_order_acquire);
-      if (reach < 0.0) continue;  // empty subtree
-      const double out2 = (i & 1 ? out2_high[0] : out2_low[0]) + (i & 2 ? out2_high[1] : out2_low[1]) +
-                          (i & 4 ? out2_high[2] : out2_low[2]);
-      if (out2 > reach * reach) continue;
-      search |= 1u << i;
-      // The walk is bound by cache misses on nodes and chunks: ask for the
-      // next ones before descending into the first.
-      __builtin_prefetch(kids[i].chunks.load(std::memory_order_relaxed));
-      __builtin_prefetch(kids[i].kids.load(std::memory_order_relaxed));
-    }
-    __builtin_prefetch(node.chunks.load(std::memory_order_relaxed));
-    for (; search; search &= search - 1) {
-      const int i = __builtin_ctz(search);
-      Vec3 child = corner;
-      for (int a = 0; a < 3; ++a)
-        if (i & (1 << a)) child[a] += half;
-      wsum += sumNode(kids[i], child, half, ctx, sum);
-    }
-    // Finer records suffice: skip this node's coarse ones (as Radiance).
-    if (wsum >= 0.05 && half * ctx.accuracy > ctx.min_radius) return wsum;
-  }
   const double aa2 = ctx.accuracy * ctx.accuracy, max_angle2 = ctx.max_angle * ctx.max_angle;
   // Newest first, as a push-front list would give them.
   for (const Chunk* c = node.chunks.load(std::memory_order_acquire); c; c = c->older) {
-    const Chunk::Slot* slots = c->slots();
+    if (c->older) __builtin_prefetch(c->older);
+    const Slot* slots = c->slots();
     for (int i = std::min(c->claimed.load(std::memory_order_acquire), c->capacity) - 1; i >= 0; --i) {
-      const Chunk::Slot& h = slots[i];
+      const Slot& h = slots[i];
       if (!h.ready.load(std::memory_order_acquire)) continue;  // being written
       // Cheapest test first: with r0 <= r1, delta_t^2 >= |P - Pi|^2 / r1^2, so a
       // record farther than aa*r1 fails the distance test below anyway.
-      const Vec3 offset(ctx.p.x() - h.x, ctx.p.y() - h.y, ctx.p.z() - h.z);
+      const Vec3 offset(ctx.p.x() - h.position[0], ctx.p.y() - h.position[1], ctx.p.z() - h.position[2]);
       if (offset.squaredNorm() >= h.reach2) continue;
       // Level rule: records from shallower calculations always, from the same
       // depth only if computed for a ray at least about as important.
       if (h.level > ctx.depth || (h.level == ctx.depth && h.weight < 0.9 * ctx.weight)) continue;
-      const AmbientRecord& r = c->records[i];
+      const AmbientRecord& r = *h.record;
       const Vec3 n = r.normal.cast<double>();
       const double cos_n = ctx.side_normal.dot(n);
       if (cos_n <= 0.0) continue;
@@ -370,7 +366,7 @@ double AmbientCache::sumNode(const Node& node, const Vec3& corner, double size, 
 
 std::size_t AmbientCache::memoryBytes() const {
   return sizeof(*this) + sizeof(Node) * (1 + 8 * node_blocks_.load(std::memory_order_relaxed)) +
-         chunk_bytes_.load(std::memory_order_relaxed);
+         chunk_bytes_.load(std::memory_order_relaxed) + sizeof(AmbientRecord) * size();
 }
 
 }  // namespace engine

@@ -1,12 +1,16 @@
 #pragma once
 // The irradiance cache: immutable ambient records in an octree over the
-// scene cube, as Radiance's ambient.c keeps them, but shared by threads
-// without locks. Nodes and records are only ever added, each published by
-// one compare-and-swap, so a lookup is a plain walk with acquire loads.
+// scene cube, at the levels Radiance's ambient.c gives them, but each in
+// every node its reuse region overlaps, and shared by threads: nodes and
+// slots are only ever added, each published by one compare-and-swap or
+// release store, so a lookup is a plain walk down one path with acquire
+// loads. (Inserting takes a lock, for the record pool only.)
 #include <array>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
+#include <mutex>
 
 #include <Eigen/Core>
 
@@ -73,10 +77,13 @@ class AmbientCache {
   std::size_t memoryBytes() const;
 
  private:
+  struct Slot;
   struct Chunk;
   struct Node;
-  double sumNode(const Node& node, const Vec3& corner, double size, const struct LookupContext& ctx,
-                 rad::Color& sum) const;
+  // The child block of `node`, made on first use (thread-safe).
+  Node& child(Node& node, int branch) const;
+  void append(Node& node, const Slot& hot) const;
+  double sumNode(const Node& node, const struct LookupContext& ctx, rad::Color& sum) const;
 
   Vec3 cube_min_world_;
   double cube_size_world_;
@@ -84,8 +91,12 @@ class AmbientCache {
   double min_radius_world_;
   Node* root_;
   std::atomic<std::size_t> records_{0};
-  std::atomic<std::size_t> node_blocks_{0};
-  std::atomic<std::size_t> chunk_bytes_{0};
+  // Every record once, in insertion order; slots point into it (a deque
+  // never moves its elements).
+  std::deque<AmbientRecord> pool_;
+  std::mutex pool_mutex_;
+  mutable std::atomic<std::size_t> node_blocks_{0};
+  mutable std::atomic<std::size_t> chunk_bytes_{0};
 };
 
 }  // namespace engine
