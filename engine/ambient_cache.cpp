@@ -237,6 +237,11 @@ void AmbientCache::insert(const AmbientRecord& record) {
     pool_.push_back(record);
     stored = &pool_.back();
   }
+  records_.fetch_add(1, std::memory_order_relaxed);
+  // A record from a damaged -af file may hold NaN or infinity: no lookup
+  // could use it (its tests compare false), and it has no place in the tree.
+  const Vec3 pos = record.position();
+  if (!pos.allFinite() || !std::isfinite(record.radius_world[1])) return;
   // The record's level in the tree: the smallest node whose half is no more
   // than its reach (Radiance's avinsert: descend while size/2 > r1 × aa).
   const double aa2 = accuracy_ * accuracy_;
@@ -249,10 +254,11 @@ void AmbientCache::insert(const AmbientRecord& record) {
   }
   // The nodes of that level that the reuse region's box overlaps (2 or 3 per
   // axis), found by integer coordinates. The margin covers rounding here and
-  // in the lookup's walk, which picks children by comparisons: a copy too
-  // many costs a slot, one too few a missed record.
-  const Vec3 pos = record.position();
-  const double reach = std::sqrt(reach2) * (1.0 + 1e-9) + 1e-7 * cube_size_world_;
+  // in the lookup's walk, which picks children by comparisons (a copy too
+  // many costs a slot, one too few a missed record); it stays under a
+  // quarter node, so that a record never lands in more than 4 per axis.
+  const double margin = std::min(1e-9 * cube_size_world_, 0.25 * size);
+  const double reach = std::sqrt(reach2) * (1.0 + 1e-9) + margin;
   const std::int64_t cells = std::int64_t{1} << depth;
   std::array<std::int64_t, 3> lo{}, hi{};
   for (int a = 0; a < 3; ++a) {
@@ -276,7 +282,6 @@ void AmbientCache::insert(const AmbientRecord& record) {
         }
         append(*node, hot);
       }
-  records_.fetch_add(1, std::memory_order_relaxed);
 }
 
 double AmbientCache::interpolate(const Vec3& p_world, const Vec3& side_normal, const Vec3& shading_normal,

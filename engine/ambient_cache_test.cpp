@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -93,6 +94,54 @@ TEST(AmbientCache, ConcurrentInsertsAllArrive) {
     rad::Color sum;
     const Vec3 n = recs[k].normal.cast<double>();
     EXPECT_GT(cache.interpolate(recs[k].position(), n, n, 0, 1.0, sum), 0.0) << k;
+  }
+}
+
+TEST(AmbientCache, DamagedRecordsStayOutOfTheTree) {
+  // As a damaged -af file could give them: NaN and infinite fields, and a
+  // radius far below a node's size (its copies must stay few: no hang).
+  AmbientCache cache(Vec3(-2, -2, -2), 4.0, 0.2, 0.01);
+  auto record = [](float x, float r) {
+    AmbientRecord rec;
+    rec.position_world = {x, 0.f, 0.f};
+    rec.setAxes(Vec3(0, 0, 1), Vec3(1, 0, 0));
+    rec.radius_world = {r, r};
+    rec.value = {1.f, 1.f, 1.f};
+    return rec;
+  };
+  cache.insert(record(std::numeric_limits<float>::quiet_NaN(), 0.1f));
+  cache.insert(record(0.f, std::numeric_limits<float>::infinity()));
+  cache.insert(record(0.5f, 1e-30f));
+  cache.insert(record(-0.5f, 0.2f));
+  EXPECT_EQ(cache.size(), 4u);
+  const Vec3 n(0, 0, 1);
+  rad::Color sum;
+  // The sound record is found next to it, and nothing near the tiny one.
+  EXPECT_GT(cache.interpolate(Vec3(-0.5 + 0.01, 0, 0), n, n, 0, 1.0, sum), 0.0);
+  rad::Color none;
+  EXPECT_EQ(cache.interpolate(Vec3(0.5 + 1e-3, 0, 0), n, n, 0, 1.0, none), 0.0);
+}
+
+TEST(AmbientCache, RecordsAcrossNodeEdgesAreFound) {
+  // A record just beside a boundary of the octree (x = 0 splits the cube at
+  // every level) reaches lookups on the other side.
+  AmbientCache cache(Vec3(-2, -2, -2), 4.0, 0.5, 0.01);
+  AmbientRecord rec;
+  rec.setAxes(Vec3(0, 0, 1), Vec3(1, 0, 0));
+  rec.radius_world = {0.1f, 0.1f};
+  rec.value = {1.f, 1.f, 1.f};
+  for (float x : {-1e-6f, 1e-6f}) {
+    rec.position_world = {x, 0.3f, 0.f};
+    cache.insert(rec);
+  }
+  const Vec3 n(0, 0, 1);
+  for (double x : {-0.04, -1e-7, 0.0, 1e-7, 0.04}) {
+    rad::Color sum;
+    const double w = cache.interpolate(Vec3(x, 0.3, 0), n, n, 0, 1.0, sum);
+    // Both records, each with weight (1 - 0) * (1 - |dx| / (0.1 * 0.5) / 0.5).
+    double expected = 0;
+    for (double rx : {-1e-6, 1e-6}) expected += 1.0 - std::abs(x - rx) / 0.1 / 0.5;
+    EXPECT_NEAR(w, expected, 1e-4) << x;
   }
 }
 
