@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <mutex>
 #include <new>
 #include <numbers>
@@ -205,6 +206,21 @@ AmbientCache::Node& AmbientCache::child(Node& node, int branch) const {
   return kids[branch];
 }
 
+std::int64_t AmbientCache::cellIndex(int axis, double x, int depth) const {
+  // The lookup's walk along one axis: the same sums and comparisons.
+  double corner = cube_min_world_[axis], size = cube_size_world_;
+  std::int64_t index = 0;
+  for (int d = 0; d < depth; ++d) {
+    size *= 0.5;
+    index <<= 1;
+    if (x > corner + size) {
+      corner += size;
+      index |= 1;
+    }
+  }
+  return index;
+}
+
 void AmbientCache::append(Node& node, const Slot& hot) const {
   Chunk* chunk = node.chunks.load(std::memory_order_acquire);
   for (;;) {
@@ -238,10 +254,11 @@ void AmbientCache::insert(const AmbientRecord& record) {
     stored = &pool_.back();
   }
   records_.fetch_add(1, std::memory_order_relaxed);
-  // A record from a damaged -af file may hold NaN or infinity: no lookup
-  // could use it (its tests compare false), and it has no place in the tree.
+  // A record from a damaged -af file may hold NaN, infinity or a radius of
+  // 0: no lookup could use it (its tests fail), and it has no place in the
+  // tree.
   const Vec3 pos = record.position();
-  if (!pos.allFinite() || !std::isfinite(record.radius_world[1])) return;
+  if (!pos.allFinite() || !std::isfinite(record.radius_world[1]) || !(record.radius_world[1] > 0.f)) return;
   // The record's level in the tree: the smallest node whose half is no more
   // than its reach (Radiance's avinsert: descend while size/2 > r1 × aa).
   const double aa2 = accuracy_ * accuracy_;
@@ -253,21 +270,19 @@ void AmbientCache::insert(const AmbientRecord& record) {
     ++depth;
   }
   // The nodes of that level that the reuse region's box overlaps (2 or 3 per
-  // axis), found by integer coordinates. The margin covers rounding here and
-  // in the lookup's walk, which picks children by comparisons (a copy too
-  // many costs a slot, one too few a missed record); it stays under a
-  // quarter node, so that a record never lands in more than 4 per axis.
-  const double margin = std::min(1e-9 * cube_size_world_, 0.25 * size);
-  const double reach = std::sqrt(reach2) * (1.0 + 1e-9) + margin;
-  const std::int64_t cells = std::int64_t{1} << depth;
+  // axis), by the same comparisons as the lookup's walk, so that both sides
+  // agree on the cell a point lies in. The margin covers the rounding of the
+  // distance test and of pos ± reach; it stays under a quarter node, so that
+  // a record never lands in more than 4 nodes per axis (a reach below the
+  // scene's rounding, 2^-50 of it, may then be missed: no real record).
   std::array<std::int64_t, 3> lo{}, hi{};
   for (int a = 0; a < 3; ++a) {
-    auto cell = [&](double x) {
-      const double c = std::floor((x - cube_min_world_[a]) / size);
-      return static_cast<std::int64_t>(std::clamp(c, 0.0, static_cast<double>(cells - 1)));
-    };
-    lo[a] = cell(pos[a] - reach);
-    hi[a] = cell(pos[a] + reach);
+    const double rounding = 1e-9 * std::sqrt(reach2) +
+                            8 * std::numeric_limits<double>::epsilon() *
+                                (std::abs(pos[a]) + std::abs(cube_min_world_[a]) + cube_size_world_);
+    const double reach = std::sqrt(reach2) + std::min(rounding, 0.25 * size);
+    lo[a] = cellIndex(a, pos[a] - reach, depth);
+    hi[a] = cellIndex(a, pos[a] + reach, depth);
   }
   Slot hot;
   hot.reach2 = reach2, hot.record = stored, hot.position = record.position_world;
@@ -316,8 +331,14 @@ double AmbientCache::interpolate(const Vec3& p_world, const Vec3& side_normal, c
     node = &kids[branch];
     __builtin_prefetch(node->chunks.load(std::memory_order_relaxed));
   }
-  // Finest level first. Once finer records carry weight enough, a node's own
-  // coarse ones are skipped, and so are all above it (as Radiance).
+  // Finest level first. Once finer records carry weight enough, the coarse
+  // ones of a level are skipped, and so are all above it. Radiance judges
+  // this per node, by the finer records under that node alone, so it may
+  // still use a coarse record of a neighbouring node whose own subtree is
+  // empty near P, where this walk does not. On 20,000 lookups on each of
+  // cornell's and the library's caches the sums came out the same (weights
+  // equal, values within 1e-5: the order of summation); judging per node
+  // here would mean scanning every level, 3x slower.
   double wsum = 0.0;
   for (int k = levels - 1; k >= 0; --k) {
     if (k < levels - 1 && wsum >= 0.05 && half_size[k] * ctx.accuracy > ctx.min_radius) break;

@@ -83,6 +83,9 @@ class AmbientCache {
   // The child block of `node`, made on first use (thread-safe).
   Node& child(Node& node, int branch) const;
   void append(Node& node, const Slot& hot) const;
+  // The index along `axis` of the cell at tree level `depth` that holds x,
+  // by the lookup's comparisons (points outside the cube: the edge cells).
+  std::int64_t cellIndex(int axis, double x, int depth) const;
   double sumNode(const Node& node, const struct LookupContext& ctx, rad::Color& sum) const;
 
   Vec3 cube_min_world_;
