@@ -100,31 +100,46 @@ def write_report(out_dir, md_name, json_name, lines, figures):
     print("\n".join(lines))
 
 
-def main():
+def parse_args(out_name):
+    """The options both table scripts take, with --size and --repeat resolved
+    (--quick: 64 pixels, one run) and the output folder made."""
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "paper"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", out_name))
     ap.add_argument("--scenes", default=",".join(c[0] for c in CASES))
     ap.add_argument("--threads", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"))
     ap.add_argument("--size", type=int, default=0, help="output pixels across (default 512, --quick 64)")
     ap.add_argument("--repeat", type=int, default=0, help="runs per renderer of the cached cases (default 3, --quick 1)")
     a = ap.parse_args()
-    size = a.size or (64 if a.quick else 512)
+    a.size = a.size or (64 if a.quick else 512)
     a.repeat = a.repeat or (1 if a.quick else 3)
+    a.wanted = set(a.scenes.split(","))
     os.makedirs(a.out, exist_ok=True)
-    wanted = set(a.scenes.split(","))
+    return a
+
+
+def wanted_cases(a, program):
+    """The cases --scenes names, each with its scene folder; exits 77 (a
+    skipped test) when ../shared does not hold one."""
+    for case, folder, opts, cells in CASES:
+        if case not in a.wanted:
+            continue
+        scene_dir = os.path.join(a.shared, "scenes", folder)
+        if not os.path.isdir(scene_dir):
+            print("%s: no scene folder %s: skipped" % (program, scene_dir))
+            sys.exit(77)
+        yield case, folder, opts, cells, scene_dir
+
+
+def main():
+    a = parse_args("paper")
+    size = a.size
     built = [r for r in RENDERERS if os.access(os.path.join(ROOT, "build", "engine", "programs", r), os.X_OK)]
     if "tpict" not in built:
         raise SystemExit("paper_tables: build tpict first")
     figures = {"size": size, "threads": a.threads, "renderers": built, "scenes": {}}
-    for case, folder, opts, cells in CASES:
-        if case not in wanted:
-            continue
-        scene_dir = os.path.join(a.shared, "scenes", folder)
-        if not os.path.isdir(scene_dir):
-            print("paper_tables: no scene folder %s: skipped" % scene_dir)
-            sys.exit(77)
+    for case, folder, opts, cells, scene_dir in wanted_cases(a, "paper_tables"):
         entry = {"options": " ".join(opts), "cells_per_pixel": cells, "rows": {}}
         variants = built + ["tpict2"] + (["capict_tuned"] if "capict" in built and case in TUNED else [])
         # Times on a shared VM drift by +-20% between runs, and with a cache

@@ -20,7 +20,6 @@ Writes OUT/sampling_error.md (relative RMSE, VDP, times and speedups over
 tpict per renderer; cached cases timed as the median of --repeat runs) and
 OUT/sampling_error.json. --quick renders 64x64-pixel outputs (a smoke test).
 """
-import argparse
 import os
 import re
 import shutil
@@ -47,32 +46,15 @@ def compare(test, ref):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--out", default=os.path.join(ROOT, "out", "sampling_error"))
-    ap.add_argument("--scenes", default=",".join(c[0] for c in pt.CASES))
-    ap.add_argument("--threads", type=int, default=os.cpu_count() or 2)
-    ap.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"))
-    ap.add_argument("--size", type=int, default=0, help="output pixels across (default 512, --quick 64)")
-    ap.add_argument("--repeat", type=int, default=0, help="runs per renderer of the cached cases (default 3, --quick 1)")
-    a = ap.parse_args()
-    size = a.size or (64 if a.quick else 512)
-    a.repeat = a.repeat or (1 if a.quick else 3)
-    os.makedirs(a.out, exist_ok=True)
-    wanted = set(a.scenes.split(","))
+    a = pt.parse_args("sampling_error")
+    size = a.size
     binaries = {r: os.path.join(ROOT, "build", "engine", "programs", r) for r in RENDERERS}
     for r, b in binaries.items():
         if not os.access(b, os.X_OK):
             raise SystemExit("sampling_error: build %s first" % r)
 
     figures = {"size": size, "threads": a.threads, "scenes": {}}
-    for case, folder, opts, cells in pt.CASES:
-        if case not in wanted:
-            continue
-        scene_dir = os.path.join(a.shared, "scenes", folder)
-        if not os.path.isdir(scene_dir):
-            print("sampling_error: no scene folder %s: skipped" % scene_dir)
-            sys.exit(77)
+    for case, folder, opts, cells, scene_dir in pt.wanted_cases(a, "sampling_error"):
         cached = pt.uses_cache(opts)
         fill = os.path.join(a.out, case + "_fill.amb")
         if cached:

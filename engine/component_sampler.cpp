@@ -121,14 +121,13 @@ PrimaryHit firstHit(const Tracer& tracer, const ImageSetup& image, int x, int ro
   return *tracer.tracePrimary(*ray, sampler);
 }
 
-// The radiance of a cell whose primary ray hit nothing (sky, sources), by the
-// same steps as pass 0's, so with the same random numbers.
+// The radiance of a cell whose primary ray hit nothing (sky, sources), with
+// pass 0's random numbers (tracePrimary() takes its sampler by copy, so the
+// stream after cellRay() is the one pass 0 went on with).
 rad::Color escapedRadiance(const Tracer& tracer, const ImageSetup& image, int x, int row) {
   Sampler sampler = cellSampler(image, x, row);
   const auto ray = cellRay(image, x, row, sampler);
-  if (!ray) return {};
-  (void)tracer.tracePrimary(*ray, sampler);
-  return tracer.traceComponents(*ray, sampler).total();
+  return ray ? tracer.traceComponents(*ray, sampler).total() : rad::Color{};
 }
 
 bool anyPositive(const rad::Color& c) { return c[0] > 0.f || c[1] > 0.f || c[2] > 0.f; }
