@@ -1,7 +1,6 @@
 // Evaluation of a linked Program: a recursive walk over its nodes with every
 // name already resolved to an index.
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -10,6 +9,7 @@
 #include <vector>
 
 #include "cal/error.h"
+#include "cal/library.h"
 #include "cal/program.h"
 
 namespace cal {
@@ -17,70 +17,23 @@ namespace cal {
 namespace {
 constexpr uint64_t kAlways = std::numeric_limits<uint64_t>::max();
 
-// rand(x): a value in [0, 1) that depends only on x (-0 and 0 alike), from a
-// 64-bit mix of its bits (splitmix64's finaliser).
-double hashToUnit(double x) {
-  if (x == 0) x = 0;
-  uint64_t h = std::bit_cast<uint64_t>(x);
-  h += 0x9e3779b97f4a7c15ULL;
-  h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  h = (h ^ (h >> 27)) * 0x94d049bb133111ebULL;
-  h ^= h >> 31;
-  return static_cast<double>(h >> 11) * 0x1.0p-53;
-}
-
-// select() and arg() round their index to the nearest integer; NaN and
-// values beyond int's range give -1 (out of range).
-long long roundIndex(double x) {
-  const double r = std::floor(x + 0.5);
-  if (!(r >= 0 && r < 1e15)) return -1;
-  return static_cast<long long>(r);
-}
+// The argument counts of built-in and host calls evaluated into a buffer on
+// the stack; longer lists use the heap.
+constexpr int kInlineArgs = 8;
 }  // namespace
-
-double Program::apply(Op op, const double* a) {
-  switch (op) {
-    case Op::add: return a[0] + a[1];
-    case Op::sub: return a[0] - a[1];
-    case Op::mul: return a[0] * a[1];
-    case Op::div: return a[0] / a[1];
-    case Op::pow: return std::pow(a[0], a[1]);
-    case Op::negate: return -a[0];
-    case Op::rand: return hashToUnit(a[0]);
-    case Op::floor: return std::floor(a[0]);
-    case Op::ceil: return std::ceil(a[0]);
-    case Op::sqrt: return std::sqrt(a[0]);
-    case Op::exp: return std::exp(a[0]);
-    case Op::log: return std::log(a[0]);
-    case Op::log10: return std::log10(a[0]);
-    case Op::sin: return std::sin(a[0]);
-    case Op::cos: return std::cos(a[0]);
-    case Op::tan: return std::tan(a[0]);
-    case Op::asin: return std::asin(a[0]);
-    case Op::acos: return std::acos(a[0]);
-    case Op::atan: return std::atan(a[0]);
-    case Op::atan2: return std::atan2(a[0], a[1]);
-    default: return 0;  // never called with the others
-  }
-}
-
-bool Program::isPure(Op op) {
-  return (op >= Op::add && op <= Op::negate) || (op >= Op::rand && op <= Op::atan2);
-}
 
 Context::Context(const Program& program, int max_depth)
     : program_(&program),
       max_depth_(max_depth),
       host_(program.hostCount(), 0.0),
+      host_functions_(program.hostFunctionCount()),
       cache_(program.definitions().size(), 0.0),
       stamp_(program.definitions().size(), 0) {
-  if (program.constantsReady()) {
-    const auto& defs = program.definitions();
-    for (size_t i = 0; i < defs.size(); ++i) {
-      if (defs[i].is_constant && !defs[i].is_function) {
-        cache_[i] = program.constantValues()[i];
-        stamp_[i] = kAlways;
-      }
+  const auto& known = program.constantKnown();
+  for (size_t i = 0; i < known.size(); ++i) {
+    if (known[i] != 0) {
+      cache_[i] = program.constantValues()[i];
+      stamp_[i] = kAlways;
     }
   }
 }
@@ -90,8 +43,22 @@ void Context::set(HostId id, double value) {
   ++epoch_;
 }
 
+void Context::setHosts(std::span<const double> values) {
+  if (values.size() != host_.size()) {
+    throw std::invalid_argument("cal: " + std::to_string(values.size()) + " host values for " +
+                                std::to_string(host_.size()) + " host variables");
+  }
+  std::copy(values.begin(), values.end(), host_.begin());
+  ++epoch_;
+}
+
 void Context::setArguments(std::span<const double> args) {
   host_args_.assign(args.begin(), args.end());
+  ++epoch_;
+}
+
+void Context::setHostFunction(HostFunctionId id, HostFunction function) {
+  host_functions_.at(static_cast<size_t>(id.index)) = function;
   ++epoch_;
 }
 
@@ -153,16 +120,101 @@ class Evaluator {
     return v;
   }
 
+  // Radiance's warnings, each with the value 0 that replaces the result.
+  __attribute__((noinline)) double warn(Warning warning, std::string_view function) const {
+    if (context_.warnings_.warn == nullptr) return 0;
+    std::string message;
+    switch (warning) {
+      case Warning::division_by_zero: message = "Division by zero"; break;
+      case Warning::illegal_power: message = "Illegal power"; break;
+      case Warning::domain: message = std::string(function) + "(): domain error"; break;
+      case Warning::range: message = std::string(function) + "(): range error"; break;
+      case Warning::none: return 0;
+    }
+    context_.warnings_.warn(context_.warnings_.data, message);
+    return 0;
+  }
+
+  // A library function's result as Radiance's libfunc() returns it: NaN and
+  // infinities are errors that give 0.
+  double checked(double v, Program::Op op) const {
+    if (std::isfinite(v)) return v;
+    return warn(std::isnan(v) ? Warning::domain : Warning::range, builtinName(op));
+  }
+
+  double pure(Program::Op op, const double* a, int count) const {
+    Warning w = Warning::none;
+    const double v = applyPure(op, a, count, w);
+    if (w != Warning::none) return warn(w, builtinName(op));
+    return v;
+  }
+
+  // select(): argument i + 1 of the n; 0 gives n - 1, the number of choices.
+  // An index out of range is a domain error (0).
+  template <typename Get>
+  double select(double index, int n, Get&& get) const {
+    const double rounded = index + .5;
+    if (index < -.5 || !(rounded < n)) return warn(Warning::domain, "select");
+    const int i = static_cast<int>(rounded);
+    if (i == 0) return n - 1;
+    return checked(get(i), Program::Op::select);
+  }
+
+  // arg(n): the host's argument n (rounded); below 1, their count.
+  double hostArgument(int32_t n, double x) const {
+    const double rounded = x + .5;
+    const auto available = static_cast<double>(context_.host_args_.size());
+    if (!(rounded >= 1)) return available;
+    if (!(rounded < available + 1)) failArg(n, rounded);
+    return context_.host_args_[static_cast<size_t>(rounded) - 1];
+  }
+
+  double hostCall(int32_t function, int32_t n, std::span<const double> args) const {
+    const HostFunction& f = context_.host_functions_[function];
+    if (f.function == nullptr) {
+      const std::string reason = "host function '" + program_.hostFunctionName(function) + "' is not supplied";
+      if (n < 0) throw CalError(program_.hostFunctionName(function), 0, 0, reason);
+      program_.fail(n, reason);
+    }
+    const double v = f.function(f.data, args);
+    if (std::isfinite(v)) return v;
+    return warn(std::isnan(v) ? Warning::domain : Warning::range, program_.hostFunctionName(function));
+  }
+
+  // A call of a built-in or host function whose arguments are all evaluated
+  // first (out of eval() so that its buffer does not enlarge eval's frame).
+  __attribute__((noinline)) double eagerCall(int32_t n, int32_t frame) {
+    const Program::Node& node = nodes_[n];
+    double inline_args[kInlineArgs];
+    std::vector<double> heap_args;
+    double* a = inline_args;
+    if (node.count > kInlineArgs) {
+      heap_args.resize(node.count);
+      a = heap_args.data();
+    }
+    for (int32_t i = 0; i < node.count; ++i) a[i] = eval(kids_[node.first + i], frame);
+    if (node.op == Program::Op::host_call) {
+      return hostCall(node.target, n, std::span<const double>(a, node.count));
+    }
+    return pure(node.op, a, node.count);
+  }
+
   // A call of a function parameter: its value is the id of the function the
   // caller passed (compile.cpp), a definition or a built-in, whose argument
   // count the compiler has checked.
-  double callParam(int32_t n, int32_t frame) {
+  __attribute__((noinline)) double callParam(int32_t n, int32_t frame) {
     const Program::Node& node = nodes_[n];
     const double id = argument(frame, node.target);
     if (id >= 0) return callUser(n, static_cast<int32_t>(id), frame);
-    double a[2] = {0, 0};  // the passable built-ins take one or two arguments
-    for (int32_t i = 0; i < node.count && i < 2; ++i) a[i] = eval(kids_[node.first + i], frame);
-    return Program::apply(static_cast<Program::Op>(static_cast<int>(-1 - id)), a);
+    double inline_args[kInlineArgs];
+    std::vector<double> heap_args;
+    double* a = inline_args;
+    if (node.count > kInlineArgs) {
+      heap_args.resize(node.count);
+      a = heap_args.data();
+    }
+    for (int32_t i = 0; i < node.count; ++i) a[i] = eval(kids_[node.first + i], frame);
+    return pure(static_cast<Program::Op>(static_cast<int>(-1 - id)), a, node.count);
   }
 
   // A fresh start for each top-level evaluation (an earlier one may have
@@ -177,30 +229,28 @@ class Evaluator {
     context.depth_ = 0;
   }
 
-  static double topVariable(const Program& program, Context& context, VariableId variable) {
+  static double topVariable(const Program& program, Context& context, int32_t def) {
     reset(program, context);
-    if (variable.index < 0 || static_cast<size_t>(variable.index) >= program.definitions().size() ||
-        program.definitions()[variable.index].is_function) {
+    if (def < 0 || static_cast<size_t>(def) >= program.definitions().size() ||
+        program.definitions()[def].is_function) {
       throw std::invalid_argument("cal: not a variable of this program");
     }
     Evaluator evaluator(program, context);
-    return evaluator.variable(variable.index);
+    return evaluator.variable(def);
   }
 
-  static double topCall(const Program& program, Context& context, FunctionId function,
-                        std::span<const double> args) {
+  static double topCall(const Program& program, Context& context, int32_t function, std::span<const double> args) {
     reset(program, context);
-    if (function.index < 0 || static_cast<size_t>(function.index) >= program.definitions().size() ||
-        !program.definitions()[function.index].is_function) {
+    if (function < 0 || static_cast<size_t>(function) >= program.definitions().size() ||
+        !program.definitions()[function].is_function) {
       throw std::invalid_argument("cal: not a function of this program");
     }
-    const Program::Definition& def = program.definitions()[function.index];
+    const Program::Definition& def = program.definitions()[function];
     for (const int32_t arity : def.function_params) {
       if (arity >= 0) throw std::invalid_argument("cal: " + def.name + " takes a function argument");
     }
     if (static_cast<size_t>(def.params) != args.size()) {
-      throw std::invalid_argument("cal: " + def.name + " takes " + std::to_string(def.params) +
-                                  " arguments");
+      throw std::invalid_argument("cal: " + def.name + " takes " + std::to_string(def.params) + " arguments");
     }
     Evaluator evaluator(program, context);
     const int32_t frame = evaluator.pushFrame(-1, -1, def.params);
@@ -209,19 +259,47 @@ class Evaluator {
     return evaluator.eval(def.body, frame);
   }
 
+  static double topReference(const Program& program, Context& context, FunctionRef ref,
+                             std::span<const double> args) {
+    const Program::Callee& callee = program.callee(ref);
+    if (static_cast<int32_t>(args.size()) != callee.arity) {
+      throw std::invalid_argument("cal: the function reference takes " + std::to_string(callee.arity) +
+                                  " arguments");
+    }
+    if (callee.kind == Program::Callee::Kind::definition) return topCall(program, context, callee.index, args);
+    reset(program, context);
+    Evaluator evaluator(program, context);
+    using Op = Program::Op;
+    switch (callee.kind) {
+      case Program::Callee::Kind::host: return evaluator.hostCall(callee.index, -1, args);
+      case Program::Callee::Kind::builtin:
+        switch (callee.op) {
+          case Op::choose: return evaluator.checked(args[0] > 0 ? args[1] : args[2], Op::choose);
+          case Op::select:
+            return evaluator.select(args[0], static_cast<int>(args.size()),
+                                    [&](int i) { return args[static_cast<size_t>(i)]; });
+          case Op::host_arg: return evaluator.hostArgument(-1, args[0]);
+          default: return evaluator.pure(callee.op, args.data(), static_cast<int>(args.size()));
+        }
+      case Program::Callee::Kind::definition: break;
+    }
+    return 0;
+  }
+
  private:
   // The errors' messages are built out of eval(), whose frame stays small.
-  [[noreturn]] __attribute__((noinline)) void failArg(int32_t n, long long i, size_t available) const {
-    program_.fail(n, "arg(" + std::to_string(i) + ") out of range: there are " +
-                         std::to_string(available) + " arguments");
-  }
-  [[noreturn]] __attribute__((noinline)) void failSelect(int32_t n, long long i, long long choices) const {
-    program_.fail(n, "select(" + std::to_string(i) + ", ...) out of range: there are " +
-                         std::to_string(choices) + " choices");
+  [[noreturn]] __attribute__((noinline)) void failArg(int32_t n, double rounded) const {
+    const std::string reason = "missing real argument " + std::to_string(static_cast<long long>(
+                                                              std::min(rounded, 1e15)));
+    if (n < 0) throw CalError("arg", 0, 0, reason);
+    program_.fail(n, reason);
   }
   [[noreturn]] __attribute__((noinline)) void failDepth(int32_t n) const {
     program_.fail(n, "evaluation nested deeper than " + std::to_string(context_.max_depth_) +
                          " levels (a recursion that does not end?)");
+  }
+  [[noreturn]] __attribute__((noinline)) void failInvalid(int32_t n) const {
+    program_.fail(n, program_.message(nodes_[n].target));
   }
 
   // Counts the levels of nesting, throwing beyond the context's bound.
@@ -238,7 +316,7 @@ class Evaluator {
     Context& context_;
   };
 
-  // One level of the walk; the whole of it is in this one function (no
+  // One level of the walk; the common cases are in this one function (no
   // helpers per child) so that each level costs one stack frame.
   double eval(int32_t n, int32_t frame) {
     const DepthGuard guard(*this, n);
@@ -247,13 +325,21 @@ class Evaluator {
     using Op = Program::Op;
     switch (node.op) {
       case Op::number: return node.value;
+      case Op::function_value: return node.value;
       case Op::add: return eval(k[0], frame) + eval(k[1], frame);
       case Op::sub: return eval(k[0], frame) - eval(k[1], frame);
       case Op::mul: return eval(k[0], frame) * eval(k[1], frame);
-      case Op::div: return eval(k[0], frame) / eval(k[1], frame);
+      case Op::div: {
+        // Radiance evaluates the divisor first.
+        const double d = eval(k[1], frame);
+        if (d == 0) return warn(Warning::division_by_zero, "");
+        return eval(k[0], frame) / d;
+      }
       case Op::pow: {
         const double x = eval(k[0], frame);
-        return std::pow(x, eval(k[1], frame));
+        const double v = std::pow(x, eval(k[1], frame));
+        if (std::isfinite(v)) return v;
+        return warn(Warning::illegal_power, "");
       }
       case Op::negate: return -eval(k[0], frame);
       case Op::variable: return variable(node.target);
@@ -261,46 +347,41 @@ class Evaluator {
       case Op::param: return argument(frame, node.target);
       case Op::call: return callUser(n, node.target, frame);
       case Op::call_param: return callParam(n, frame);
-      case Op::function_arg:
-      case Op::host_arg: {
-        const long long i = roundIndex(eval(k[0], frame));
-        const bool in_function = node.op == Op::function_arg;
-        const size_t available = in_function ? static_cast<size_t>(context_.frames_[frame].count)
-                                             : context_.host_args_.size();
-        if (i == 0) return static_cast<double>(available);
-        if (i < 0 || static_cast<size_t>(i) > available) {
-          failArg(n, i, available);
-        }
-        return in_function ? argument(frame, static_cast<int32_t>(i - 1)) : context_.host_args_[i - 1];
+      case Op::host_arg: return hostArgument(n, eval(k[0], frame));
+      case Op::channel:
+        return context_.channels_.value == nullptr ? 0.0
+                                                   : context_.channels_.value(context_.channels_.data, node.target);
+      case Op::invalid: failInvalid(n);
+      case Op::choose: return checked(eval(k[0], frame) > 0 ? eval(k[1], frame) : eval(k[2], frame), Op::choose);
+      case Op::select:
+        return select(eval(k[0], frame), node.count, [&](int i) { return eval(k[i], frame); });
+      case Op::rand:
+      case Op::floor:
+      case Op::ceil:
+      case Op::sqrt:
+      case Op::exp:
+      case Op::log:
+      case Op::log10:
+      case Op::sin:
+      case Op::cos:
+      case Op::tan:
+      case Op::asin:
+      case Op::acos:
+      case Op::atan:
+      case Op::erf:
+      case Op::erfc: {
+        const double x = eval(k[0], frame);
+        return pure(node.op, &x, 1);
       }
-      case Op::choose:
-        return eval(k[0], frame) > 0 ? eval(k[1], frame) : eval(k[2], frame);
-      case Op::select: {
-        const long long i = roundIndex(eval(k[0], frame));
-        const long long choices = node.count - 1;
-        if (i == 0) return static_cast<double>(choices);
-        if (i < 0 || i > choices) {
-          failSelect(n, i, choices);
-        }
-        return eval(k[static_cast<int>(i)], frame);
-      }
-      case Op::rand: return hashToUnit(eval(k[0], frame));
-      case Op::floor: return std::floor(eval(k[0], frame));
-      case Op::ceil: return std::ceil(eval(k[0], frame));
-      case Op::sqrt: return std::sqrt(eval(k[0], frame));
-      case Op::exp: return std::exp(eval(k[0], frame));
-      case Op::log: return std::log(eval(k[0], frame));
-      case Op::log10: return std::log10(eval(k[0], frame));
-      case Op::sin: return std::sin(eval(k[0], frame));
-      case Op::cos: return std::cos(eval(k[0], frame));
-      case Op::tan: return std::tan(eval(k[0], frame));
-      case Op::asin: return std::asin(eval(k[0], frame));
-      case Op::acos: return std::acos(eval(k[0], frame));
-      case Op::atan: return std::atan(eval(k[0], frame));
-      case Op::atan2: {
-        const double y = eval(k[0], frame);
-        return std::atan2(y, eval(k[1], frame));
-      }
+      case Op::host_call:
+      case Op::min:
+      case Op::max:
+      case Op::atan2:
+      case Op::noise3:
+      case Op::noise3x:
+      case Op::noise3y:
+      case Op::noise3z:
+      case Op::fnoise3: return eagerCall(n, frame);
     }
     return 0;
   }
@@ -312,12 +393,23 @@ class Evaluator {
 };
 
 double evaluate(const Program& program, Context& context, VariableId variable) {
-  return Evaluator::topVariable(program, context, variable);
+  return Evaluator::topVariable(program, context, variable.index);
 }
 
-double call(const Program& program, Context& context, FunctionId function,
-            std::span<const double> args) {
-  return Evaluator::topCall(program, context, function, args);
+double evaluate(const Program& program, Context& context, ExpressionId expression) {
+  if (expression.index < 0) throw std::invalid_argument("cal: not an expression of this program");
+  const int32_t def = program.expressionDefinition(expression);
+  if (def < 0) throw std::invalid_argument("cal: the expression is absent");
+  return Evaluator::topVariable(program, context, def);
+}
+
+double call(const Program& program, Context& context, FunctionId function, std::span<const double> args) {
+  return Evaluator::topCall(program, context, function.index, args);
+}
+
+double call(const Program& program, Context& context, FunctionRef function, std::span<const double> args) {
+  if (function.index < 0) throw std::invalid_argument("cal: not a function reference of this program");
+  return Evaluator::topReference(program, context, function, args);
 }
 
 }  // namespace cal

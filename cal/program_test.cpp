@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -42,6 +43,28 @@ std::string errorOf(const std::vector<Source>& sources, const std::string& v = "
 std::string errorOf(const std::string& text, const std::string& v = "",
                     std::vector<std::string> hosts = {}) {
   return errorOf(std::vector<Source>{{"f.cal", text}}, v, std::move(hosts));
+}
+
+// The value of v and the warnings its evaluation gave.
+struct Warned {
+  double value = 0;
+  std::vector<std::string> warnings;
+  bool operator==(const Warned&) const = default;
+};
+std::ostream& operator<<(std::ostream& out, const Warned& w) {
+  out << w.value << " {";
+  for (const std::string& m : w.warnings) out << " '" << m << "'";
+  return out << " }";
+}
+Warned warningsOf(const std::string& text) {
+  const Program p = compileOne(text);
+  Context c(p);
+  Warned w;
+  c.setWarnings({&w.warnings, [](const void* data, std::string_view m) {
+                   static_cast<std::vector<std::string>*>(const_cast<void*>(data))->emplace_back(m);
+                 }});
+  w.value = evaluate(p, c, p.variable("v"));
+  return w;
 }
 
 TEST(CalProgram, ArithmeticPrecedenceAndAssociativity) {
@@ -88,11 +111,33 @@ TEST(CalProgram, SelectRoundsAndCounts) {
   EXPECT_EQ(valueOf("v = select(2, 7, 8, 9);"), 8);
   EXPECT_EQ(valueOf("v = select(2.6, 7, 8, 9);"), 9);
   EXPECT_EQ(valueOf("v = select(1.4, 7, 8, 9);"), 7);
+  EXPECT_EQ(valueOf("v = select(-0.4, 7, 8, 9);"), 3);
   EXPECT_EQ(valueOf("v = select(2, 7, 8, select(9, 1));"), 8);  // lazy
-  EXPECT_EQ(errorOf("v = select(4, 7, 8, 9);", "v"),
-            "f.cal:1:5: select(4, ...) out of range: there are 3 choices");
-  EXPECT_EQ(errorOf("v = select(-1, 7);", "v"),
-            "f.cal:1:5: select(-1, ...) out of range: there are 1 choices");
+  // Out of range: Radiance's domain error, 0 with a warning.
+  EXPECT_EQ(warningsOf("v = select(x, 7, 8, 9); x = 4;"), (Warned{0, {"select(): domain error"}}));
+  EXPECT_EQ(warningsOf("v = select(x, 7); x = -1;"), (Warned{0, {"select(): domain error"}}));
+}
+
+TEST(CalProgram, RadianceArithmeticWarnsAndGivesZero) {
+  EXPECT_EQ(warningsOf("v = 1 / x; x = 0;"), (Warned{0, {"Division by zero"}}));
+  EXPECT_EQ(warningsOf("v = x ^ .5; x = -1;"), (Warned{0, {"Illegal power"}}));
+  EXPECT_EQ(warningsOf("v = sqrt(x); x = -1;"), (Warned{0, {"sqrt(): domain error"}}));
+  EXPECT_EQ(warningsOf("v = log(x); x = 0;"), (Warned{0, {"log(): range error"}}));
+  EXPECT_EQ(warningsOf("v = exp(x); x = 1000;"), (Warned{0, {"exp(): range error"}}));
+  EXPECT_EQ(warningsOf("v = if(1, sqrt(x), 2); x = -1;"),
+            (Warned{0, {"sqrt(): domain error"}}));
+  EXPECT_EQ(warningsOf("v = 1e300 * x; x = 1e300;"), (Warned{INFINITY, {}}));  // products are not checked
+  // On numbers alone it is an error when the program is built (Radiance's
+  // "bad constant expression"), unless constants are lenient (rcalc -n).
+  EXPECT_EQ(errorOf("v = sqrt(-1);"), "f.cal:1:5: bad constant expression");
+  EXPECT_EQ(errorOf("v = x / 0;"), "f.cal:1:7: divide by zero constant");
+  EXPECT_EQ(errorOf("k : log(0);"), "f.cal:1:5: bad constant expression");
+}
+
+TEST(CalProgram, RadianceSimplifications) {
+  // x*0, 0/x, 0^x, x^0 and 1^x need not evaluate x (calexpr.c).
+  EXPECT_EQ(valueOf("v = y * 0 + 0 / y + 0 ^ y + y ^ 0 + 1 ^ y; y = sqrt(-1 + z); z = 0;"), 2);
+  EXPECT_EQ(valueOf("v = y / 4; y = 3;"), 0.75);
 }
 
 TEST(CalProgram, RandIsDeterministicAndInTheUnitInterval) {
@@ -114,18 +159,18 @@ TEST(CalProgram, RandIsDeterministicAndInTheUnitInterval) {
 
 TEST(CalProgram, UserFunctionsAndArg) {
   EXPECT_EQ(valueOf("f(a, b) = a - b; v = f(5, 2);"), 3);
-  EXPECT_EQ(valueOf("f(a, b) = arg(0); v = f(5, 2);"), 2);
-  EXPECT_EQ(valueOf("f(a, b) = arg(1) * 10 + arg(2); v = f(5, 2);"), 52);
   EXPECT_EQ(valueOf("f() = 4; v = f();"), 4);
   EXPECT_EQ(valueOf("x = 1; f(x) = x * 2; v = f(3) + x;"), 7);  // a parameter hides x
-  EXPECT_EQ(errorOf("f(a) = arg(2); v = f(1);", "v"),
-            "f.cal:1:8: arg(2) out of range: there are 1 arguments");
-  const Program p = compileOne("f(a, b) = a * b + arg(0);");
+  // arg(n) is the host's real arguments, inside a function too (func.c).
+  const Program p = compileOne("f(a, b) = a * b + arg(0) + if(arg(0) - 1.5, arg(2), 0);");
   Context c(p);
-  EXPECT_EQ(call(p, c, p.function("f"), std::vector<double>{3, 4}), 14);
+  EXPECT_EQ(call(p, c, p.function("f"), std::vector<double>{3, 4}), 12);
+  c.setArguments(std::vector<double>{7, 8});
+  EXPECT_EQ(call(p, c, p.function("f"), std::vector<double>{3, 4}), 22);
   EXPECT_EQ(p.parameterCount(p.function("f")), 2);
   EXPECT_THROW(call(p, c, p.function("f"), std::vector<double>{3}), std::invalid_argument);
   EXPECT_THROW(p.variable("f"), std::out_of_range);
+  EXPECT_EQ(errorOf("v = arg(2);", "v"), "f.cal:1:5: missing real argument 2");
 }
 
 TEST(CalProgram, FunctionsPassedAsArguments) {
@@ -164,8 +209,8 @@ TEST(CalProgram, ArgumentsAreEvaluatedWhenFirstUsed) {
   // An unused argument is never evaluated (this one would be out of range).
   EXPECT_EQ(valueOf("f(a, b) = a; v = f(1, select(9, 1));"), 1);
   EXPECT_EQ(valueOf("g(x, y) = if(x, y, 0); h(n) = g(n, 1 + h(n - 1)); v = h(3);"), 3);
-  // One used several times, by name and through arg(), has one value.
-  EXPECT_EQ(valueOf("f(a) = a + a + arg(1); v = f(2 * 3);"), 18);
+  // One used several times has one value.
+  EXPECT_EQ(valueOf("f(a) = a + a + a; v = f(2 * 3);"), 18);
 }
 
 TEST(CalProgram, HostVariablesAndArgumentsStartNewEpochs) {
@@ -197,13 +242,14 @@ TEST(CalProgram, PureOperationsOnNumbersAreFolded) {
 TEST(CalProgram, HostVariablesAcrossFiles) {
   // rayinit.cal-like names used from a second file; a host call sees arg(0).
   const std::vector<Source> sources{{"a.cal", "dot(x, y, z) = x * Dx + y * Dy + z * Dz;"},
-                                    {"b.cal", "v = dot(0, 0, 1); n(a, b, c) = arg(0) + arg(3);"}};
+                                    {"b.cal", "v = dot(0, 0, 1); n(a, b, c) = arg(0) + arg(3) + c;"}};
   const std::vector<std::string> hosts{"Dx", "Dy", "Dz"};
   const Program p = Program::compile(sources, hosts);
   Context c(p);
   c.set(p.host("Dz"), -0.5);
   EXPECT_EQ(evaluate(p, c, p.variable("v")), -0.5);
-  EXPECT_EQ(call(p, c, p.function("n"), std::vector<double>{1, 2, 7}), 10);
+  c.setArguments(std::vector<double>{1, 2, 3, 4});
+  EXPECT_EQ(call(p, c, p.function("n"), std::vector<double>{1, 2, 7}), 14);
   EXPECT_THROW(p.host("Px"), std::out_of_range);
 }
 
@@ -235,6 +281,10 @@ TEST(CalProgram, LaterDefinitionsReplaceEarlierOnesAcrossFiles) {
   const Program p = Program::compile(sources);
   Context c(p);
   EXPECT_EQ(evaluate(p, c, p.variable("v")), -8);
+  // Constants too, as Radiance allows.
+  const Program q = Program::compile(std::vector<Source>{{"a.cal", "k : 1; v = k;"}, {"b.cal", "k : 2;"}});
+  Context d(q);
+  EXPECT_EQ(evaluate(q, d, q.variable("v")), 2);
   // A built-in may be redefined (icalc(1): "unless sin() or PI were redefined").
   EXPECT_EQ(valueOf("sin(x) = 2 * x; PI = 3; v = sin(PI);"), 6);
 }
@@ -255,8 +305,6 @@ TEST(CalProgram, CompileErrorsNameTheUse) {
   EXPECT_EQ(errorOf("v = Dx(2);", "", {"Dx"}), "f.cal:1:5: 'Dx' is a variable, not a function");
   EXPECT_EQ(errorOf("Dx = 1;", "", {"Dx"}),
             "f.cal:1:1: 'Dx' is supplied by the host and cannot be defined");
-  EXPECT_EQ(errorOf(std::vector<Source>{{"a.cal", "k : 1;"}, {"b.cal", "\n  k = 2;"}}),
-            "b.cal:2:3: 'k' is a constant (defined at a.cal:1:1) and cannot be redefined");
   EXPECT_EQ(errorOf("k : Dx + 1;", "", {"Dx"}),
             "f.cal:1:1: constant 'k' depends on a value the host supplies (at f.cal:1:5)");
   EXPECT_EQ(errorOf("y = arg(1); k : 2 * y;"),

@@ -8,7 +8,7 @@
 namespace cal {
 
 bool isNameStart(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == '`';
 }
 
 bool isNameChar(char c) { return isNameStart(c) || (c >= '0' && c <= '9') || c == '.'; }
@@ -18,7 +18,7 @@ namespace {
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 struct Token {
-  enum class Kind { end, number, name, punct };
+  enum class Kind { end, number, name, punct, channel };
   Kind kind = Kind::end;
   char punct = 0;
   double number = 0;
@@ -50,8 +50,17 @@ class Lexer {
       t.kind = Token::Kind::punct;
       t.punct = c;
       advance();
-    } else if (c == '`') {
-      fail(t.pos, "context marks (`) are not supported");
+    } else if (c == '$') {
+      advance();
+      t.kind = Token::Kind::channel;
+      if (at_ >= text_.size() || !isDigit(text_[at_])) fail(t.pos, "a column number must follow '$'");
+      int n = 0;
+      while (at_ < text_.size() && isDigit(text_[at_])) {
+        if (n <= kMaxChannel) n = n * 10 + (text_[at_] - '0');
+        advance();
+      }
+      if (n < 1 || n > kMaxChannel) fail(t.pos, "column number out of range");
+      t.number = n;
     } else {
       fail(t.pos, std::string("unexpected character '") + c + "'");
     }
@@ -136,6 +145,12 @@ class Parser {
     tok_ = lexer_.next();
   }
 
+  Expr parseWhole() {
+    Expr e = parseSum(0);
+    if (tok_.kind != Token::Kind::end) fail("unexpected text after the expression");
+    return e;
+  }
+
   std::vector<Definition> parseAll() {
     std::vector<Definition> defs;
     while (tok_.kind != Token::Kind::end) {
@@ -159,6 +174,14 @@ class Parser {
   [[noreturn]] void fail(const std::string& reason) const { lexer_.fail(tok_.pos, reason); }
   Definition parseDefinition() {
     Definition def;
+    if (tok_.kind == Token::Kind::channel) {
+      def.channel = static_cast<int>(tok_.number);
+      def.pos = tok_.pos;
+      take();
+      expect('=', "'=' expected after an output column");
+      def.body = parseSum(0);
+      return def;
+    }
     if (tok_.kind != Token::Kind::name) fail("a definition must start with a name");
     def.name = tok_.text;
     def.pos = tok_.pos;
@@ -169,6 +192,7 @@ class Parser {
       if (!isPunct(')')) {
         while (true) {
           if (tok_.kind != Token::Kind::name) fail("parameter name expected");
+          if (tok_.text.find('`') != std::string::npos) fail("a parameter name cannot have a context mark (`)");
           for (const std::string& p : def.params) {
             if (p == tok_.text) fail("parameter '" + p + "' given twice");
           }
@@ -257,6 +281,12 @@ class Parser {
     nest(depth);
     Expr e;
     e.pos = tok_.pos;
+    if (tok_.kind == Token::Kind::channel) {
+      e.kind = Expr::Kind::channel;
+      e.value = tok_.number;
+      take();
+      return e;
+    }
     if (tok_.kind == Token::Kind::number) {
       e.kind = Expr::Kind::number;
       e.value = tok_.number;
@@ -292,7 +322,8 @@ class Parser {
       return inner;
     }
     if (tok_.kind == Token::Kind::end) fail("unexpected end of input in an expression");
-    fail(std::string("unexpected '") + tok_.punct + "' in an expression");
+    if (tok_.kind == Token::Kind::punct) fail(std::string("unexpected '") + tok_.punct + "' in an expression");
+    fail("unexpected '" + tok_.text + "' in an expression");
   }
 
   void expect(char c, const std::string& reason) {
@@ -309,6 +340,11 @@ class Parser {
 std::vector<Definition> parseDefinitions(std::string_view text, const std::string& file_name) {
   Parser parser(text, file_name);
   return parser.parseAll();
+}
+
+Expr parseExpression(std::string_view text, const std::string& file_name) {
+  Parser parser(text, file_name);
+  return parser.parseWhole();
 }
 
 }  // namespace cal

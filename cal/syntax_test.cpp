@@ -52,6 +52,26 @@ TEST(CalSyntax, NamesWithDigitsUnderscoresAndPeriods) {
   EXPECT_EQ(defs[0].body.name, "x.y_3");
 }
 
+TEST(CalSyntax, ContextMarksColumnsAndOutputs) {
+  const auto defs = parseDefinitions("`a = b` + c`P.; $2 = $1 * 2;", "f.cal");
+  ASSERT_EQ(defs.size(), 2u);
+  EXPECT_EQ(defs[0].name, "`a");
+  EXPECT_EQ(defs[0].body.operands[0].name, "b`");
+  EXPECT_EQ(defs[0].body.operands[1].name, "c`P.");
+  EXPECT_EQ(defs[1].channel, 2);
+  EXPECT_EQ(defs[1].body.operands[0].kind, Expr::Kind::channel);
+  EXPECT_EQ(defs[1].body.operands[0].value, 1);
+  const Expr e = parseExpression("Dx * 2", "x");
+  EXPECT_EQ(e.kind, Expr::Kind::binary);
+  try {
+    parseExpression("Dx 2", "x");
+    FAIL();
+  } catch (const CalError& error) {
+    EXPECT_EQ(error.reason(), "unexpected text after the expression");
+    EXPECT_EQ(error.column(), 4);
+  }
+}
+
 TEST(CalSyntax, NestedCommentsEmptyStatementsAndOptionalLastSemicolon) {
   const auto defs = parseDefinitions("{ outer { inner } still } ;; a = 1 {c} ; b = 2", "f.cal");
   ASSERT_EQ(defs.size(), 2u);
@@ -88,7 +108,10 @@ TEST(CalSyntax, ErrorsNameTheirPlace) {
   EXPECT_EQ(parseError("a = 1e+;"), "f.cal:1:5: exponent without digits in number");
   EXPECT_EQ(parseError("a = 1e999;"), "f.cal:1:5: number out of range");
   EXPECT_EQ(parseError("a = b # c;"), "f.cal:1:7: unexpected character '#'");
-  EXPECT_EQ(parseError("a = b`;"), "f.cal:1:6: context marks (`) are not supported");
+  EXPECT_EQ(parseError("a = $;"), "f.cal:1:5: a column number must follow '$'");
+  EXPECT_EQ(parseError("a = $0;"), "f.cal:1:5: column number out of range");
+  EXPECT_EQ(parseError("$1 : 2;"), "f.cal:1:4: '=' expected after an output column");
+  EXPECT_EQ(parseError("f(a`b) = 1;"), "f.cal:1:3: a parameter name cannot have a context mark (`)");
   EXPECT_EQ(parseError("a = --b;"), "f.cal:1:6: unexpected '-' in an expression");
   EXPECT_EQ(parseError("a < b;"), "f.cal:1:3: unexpected character '<'");
   EXPECT_EQ(parseError("a;"), "f.cal:1:2: '=' or ':' expected after 'a'");

@@ -41,5 +41,7 @@ mkdir -p "$corpus"
 printf 'x = 2 ^ -y + if(Dx - .5, sin(PI / 4), select(2, 1, Dy));\ny : 3;\n' > "$corpus/vars.cal"
 printf '{ a {nested} comment }\nf(a, b) = if(a, f(a - 1, b) * b, 1);\nx = f(3, 2) + arg(0);\n' > "$corpus/func.cal"
 printf 'g(h, v) = h(v) + rand(v);\nsq(t) = t * t;\nx = g(sq, 1.5e-1) + floor(Dz) + atan2(Dy, Dx);\n' > "$corpus/pass.cal"
+# Global file, NUL, file in context f, NUL, expression in context f.
+printf 'sq(x) : x*x; k = 1; h`P. = 2;\0k = 3; `v = sq(k) + k` + h`P.; $2 = $1 * noise3(Dx, Dy, 1);\0v + hf(1, 2) + fnoise3(1, 2, $3)' > "$corpus/contexts.cal"
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/cal/fuzz/cal_fuzz -max_total_time="$seconds" -max_len=4096 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12

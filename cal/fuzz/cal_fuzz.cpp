@@ -1,37 +1,61 @@
-// libFuzzer entry for the function language: any text either compiles or is
-// refused with CalError, and a compiled program's variables x, y and
-// function f evaluate or fail with CalError; nothing else may happen (no
-// crash, no other exception, no stack exhaustion).
+// libFuzzer entry for the function language: any text either builds or is
+// refused with CalError, and a built program's expressions, output columns
+// and function reference evaluate or fail with CalError; nothing else may
+// happen (no crash, no other exception, no stack exhaustion).
+//
+// The input is split at its first two NUL bytes: a function file loaded in
+// the global context, one loaded in context "f", and an expression compiled
+// in context "f" (so contexts, $N columns, output columns and context marks
+// are all reachable).
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "cal/builder.h"
 #include "cal/error.h"
 #include "cal/program.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::vector<cal::Source> sources{{"fuzz.cal", std::string(reinterpret_cast<const char*>(data), size)}};
-  const std::vector<std::string> host{"Dx", "Dy", "Dz"};
+  const std::string_view input(reinterpret_cast<const char*>(data), size);
+  std::string_view parts[3];
+  std::string_view rest = input;
+  for (int i = 0; i < 2; ++i) {
+    const size_t cut = rest.find('\0');
+    if (cut == std::string_view::npos) break;
+    parts[i] = rest.substr(0, cut);
+    rest.remove_prefix(cut + 1);
+  }
+  parts[2] = rest;
   try {
-    const cal::Program program = cal::Program::compile(sources, host);
+    cal::ProgramBuilder builder;
+    builder.allowChannels();
+    const cal::HostId dx = builder.addHostVariable("Dx");
+    builder.addHostVariable("Dy");
+    const cal::HostFunctionId host = builder.addHostFunction("hf", -1);
+    builder.addSource({"global.cal", std::string(parts[0]), ""});
+    builder.addSource({"f.cal", std::string(parts[1]), "f"});
+    const cal::ExpressionId e = builder.addExpression(std::string(parts[2]), "f", "fuzz");
+    const cal::ExpressionId x = builder.addVariableIfDefined("x", "x");
+    const cal::Program program = std::move(builder).build();
     // A small depth bound: sanitizers make every level's frame larger.
     cal::Context context(program, 500);
-    context.set(program.host("Dx"), 0.5);
-    for (const char* name : {"x", "y"})
-      if (program.hasVariable(name)) {
-        try {
-          (void)cal::evaluate(program, context, program.variable(name));
-        } catch (const cal::CalError&) {
-        }
-      }
-    if (program.hasFunction("f")) {
-      const cal::FunctionId f = program.function("f");
-      const std::vector<double> args(static_cast<size_t>(program.parameterCount(f)), 0.25);
+    context.set(dx, 0.5);
+    context.setHostFunction(host, {nullptr, [](const void*, std::span<const double> a) {
+                                     return a.empty() ? 1.0 : a[0];
+                                   }});
+    context.setChannels({nullptr, [](const void*, int n) { return n * 0.25; }});
+    const double args[] = {1, 2, 3};
+    context.setArguments(args);
+    std::vector<cal::ExpressionId> roots{e};
+    if (program.present(x)) roots.push_back(x);
+    for (const auto& o : program.outputs()) roots.push_back(o.expression);
+    for (const cal::ExpressionId r : roots) {
       try {
-        (void)cal::call(program, context, f, args);
+        (void)cal::evaluate(program, context, r);
       } catch (const cal::CalError&) {
-      } catch (const std::invalid_argument&) {  // f takes a function: not callable by a host
       }
     }
   } catch (const cal::CalError&) {
