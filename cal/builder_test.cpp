@@ -101,16 +101,16 @@ TEST(CalBuilder, FunctionReferences) {
   EXPECT_EQ(call(p, c, sel, std::vector<double>{2, 5, 6}), 6);
   EXPECT_THROW(call(p, c, u, std::vector<double>{3}), std::invalid_argument);
 
-  const auto refError = [](const std::string& name, int arity) {
+  const auto ref_error = [](const std::string& name, int arity) {
     ProgramBuilder e;
     e.addSource({"f.cal", "f(x) = x; v = 1;", "f"});
     e.addFunctionReference(name, "f", arity, "room.rad:4: colorpict 'c'");
     return buildError(std::move(e));
   };
-  EXPECT_EQ(refError("f", 2), "room.rad:4: colorpict 'c': 'f' takes 1 argument, not 2 arguments");
-  EXPECT_EQ(refError("v", 1), "room.rad:4: colorpict 'c': 'v' is a variable, not a function");
-  EXPECT_EQ(refError("nothing", 1), "room.rad:4: colorpict 'c': undefined function 'nothing'");
-  EXPECT_EQ(refError("atan2", 1), "room.rad:4: colorpict 'c': 'atan2' takes 2 arguments, not 1 argument");
+  EXPECT_EQ(ref_error("f", 2), "room.rad:4: colorpict 'c': 'f' takes 1 argument, not 2 arguments");
+  EXPECT_EQ(ref_error("v", 1), "room.rad:4: colorpict 'c': 'v' is a variable, not a function");
+  EXPECT_EQ(ref_error("nothing", 1), "room.rad:4: colorpict 'c': undefined function 'nothing'");
+  EXPECT_EQ(ref_error("atan2", 1), "room.rad:4: colorpict 'c': 'atan2' takes 2 arguments, not 1 argument");
 }
 
 TEST(CalBuilder, HostFunctions) {
