@@ -102,6 +102,35 @@ TEST_F(Capict, NoBreakableMaterialEqualsApict) {
   EXPECT_FALSE(bytes(t) == bytes(c));
 }
 
+// A fine checker under perfectly smooth light (-av alone): capict
+// interpolates the light, not the patterned radiance, so with -psa 16 the
+// checker stays as sharp as tpict's (the light is the same everywhere, so
+// the pictures agree to float rounding), where interpolating the radiance
+// would smear every square across 16 pixels.
+TEST_F(Capict, FineTextureStaysSharpUnderALargeAmbientSpacing) {
+  write("checker.rad", R"(void colorfunc checker 4 c c c c.cal
+0
+0
+void plastic wall 0 0 5 .8 .8 .8 0 0
+checker plastic floor 0 0 5 1 1 1 0 0
+!genbox wall room 4 4 3 -i
+floor polygon carpet 0 0 12 0 0 .01  4 0 .01  4 4 .01  0 4 .01
+)");
+  write("c.cal", "c = if(sin(PI*(Px+.13)*3)*sin(PI*(Py+.07)*3), .9, .1);\n");
+  const std::string options = "-ab 0 -av .5 .5 .5 -vp 2 .3 2.6 -vd 0 .6 -1 ";
+  const rad::Picture t = render("tpict", options, "checker.rad");
+  const rad::Picture c = render("capict", options + "-psa 16 -pta 1", "checker.rad");
+  ASSERT_EQ(t.pixels.size(), c.pixels.size());
+  double lo = 1e30, hi = 0, worst = 0;
+  for (std::size_t i = 0; i < t.pixels.size(); ++i) {
+    const double a = t.pixels[i][1], b = c.pixels[i][1];
+    lo = std::min(lo, a), hi = std::max(hi, a);
+    worst = std::max(worst, std::abs(a - b) / std::max(a, 1e-6));
+  }
+  EXPECT_GT(hi / lo, 8.0) << "the checker is not in the picture";
+  EXPECT_LT(worst, 1e-3);
+}
+
 TEST_F(Capict, BuffersSumToTheComposite) {
   const rad::Picture c = render("capict", "-oc parts -oe all.exr -om map");
   // The EXR holds floats: its composite is the sum of its layers exactly.

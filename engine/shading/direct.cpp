@@ -20,7 +20,7 @@ constexpr std::size_t kMinShadowTests = 2;  // MINSHADCNT
 
 }  // namespace
 
-rad::Color RayEngine::sourceRadiance(int index, const Ray& ray, int depth) const {
+rad::Color RayEngine::sourceRadiance(int index, const Ray& ray, const Path& path, int depth) const {
   const LightSource& s = lights_.sources[static_cast<std::size_t>(index)];
   if (s.flags & kSrcVirtual) {
     // The image exists only through its mirror: reach the mirror, then aim
@@ -35,20 +35,36 @@ rad::Color RayEngine::sourceRadiance(int index, const Ray& ray, int depth) const
     const auto* m = std::get_if<MirrorMaterial>(&materials_[static_cast<std::size_t>(material)]);
     if (!m) return {};
     const Vec3 dir = (ray.dir_world + 2.0 * rod * n).normalized();
-    return mul(m->color, sourceRadiance(s.parent, rayFrom(ray.origin_world + *t * ray.dir_world, dir), depth + 1));
+    Path relayed = path;
+    relayed.eye_distance += *t;
+    return mul(m->color,
+               sourceRadiance(s.parent, rayFrom(ray.origin_world + *t * ray.dir_world, dir), relayed, depth + 1));
   }
-  double rod = 1.0;
+  SurfaceHit hit;
+  hit.object = s.object;
   if (s.flags & kSrcDistant) {
     if (2.0 * kPi * (1.0 - ray.dir_world.dot(s.location_world)) > s.size) return {};
+    hit.t = kHuge;
+    hit.normal_world = -ray.dir_world;
   } else {
-    Vec3 n;
-    if (!lights_.shapes[static_cast<std::size_t>(s.shape)].intersect(ray, &n)) return {};
-    rod = -ray.dir_world.dot(n);
+    const auto t = lights_.shapes[static_cast<std::size_t>(s.shape)].intersect(ray, &hit.normal_world);
+    if (!t) return {};
+    hit.t = *t;
   }
-  if (rod < 0) return {};  // the back of a source is black
+  if (hit.rod(ray) < 0) return {};  // the back of a source is black
   const auto& m = std::get<EmitterMaterial>(materials_[static_cast<std::size_t>(s.material)]);
   if (m.kind == EmitterKind::spotlight && outsideSpot(m, -ray.dir_world)) return {};
-  return m.radiance;
+  // The source's patterns (a luminaire's distribution, the sky's brightness)
+  // at the point the shadow ray reaches.
+  const std::int32_t modifier = scene_.objects()[static_cast<std::size_t>(s.object)].modifier;
+  const Patterns::Entry& e = patterns_.entry(modifier);
+  if (e.before_count == 0 && e.after_count == 0) return m.radiance;
+  hit.point_world = ray.origin_world + hit.t * ray.dir_world;
+  PatternState state;
+  const PatternHit at = patternHit(ray, hit, path);
+  patterns_.applyBefore(e, at, state);
+  patterns_.applyAfter(e, at, state);
+  return mul(m.radiance, state.color);
 }
 
 void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, Accum& accum,
@@ -60,6 +76,9 @@ void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, 
   list.clear();
   if (scratch.tests_hits.size() < lights_.sources.size()) scratch.tests_hits.resize(lights_.sources.size());
 
+  Path shadow_path = path;
+  shadow_path.ancestry |= bit(RayKind::rshadow);
+  shadow_path.shadow_origin = path.eye_distance;
   // Every source sample with a non-zero coefficient, and its unoccluded value.
   std::array<SourceSample, kMaxSourceParts> samples;
   for (int s = 0; s < static_cast<int>(lights_.sources.size()); ++s) {
@@ -68,7 +87,7 @@ void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, 
       const SourceSample& sample = samples[static_cast<std::size_t>(k)];
       const rad::Color coef = coefficient(sample.dir_world, sample.solid_angle_sr);
       if (maxChannel(coef) <= 0) continue;
-      const rad::Color value = mul(coef, sourceRadiance(s, rayFrom(point, sample.dir_world), 0));
+      const rad::Color value = mul(coef, sourceRadiance(s, rayFrom(point, sample.dir_world), shadow_path, 0));
       const double b = rad::brightness(value);
       if (b <= 0) continue;
       list.push_back({s, sample.dir_world, coef, value, b, 0.0, 0});
@@ -113,6 +132,7 @@ void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, 
     shadow.kind = through ? RayKind::tshadow : RayKind::rshadow;
     shadow.ancestry |= bit(shadow.kind);
     shadow.aimed_source = c.source;
+    shadow.shadow_origin = path.eye_distance;
     const Ray ray = rayFrom(point, c.dir_world);
     ray_count_.add();
     bool blocked = false;

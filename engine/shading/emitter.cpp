@@ -7,8 +7,9 @@ namespace engine {
 
 using namespace shade_detail;
 
-RayEngine::Result RayEngine::shadeEmitter(const EmitterMaterial& m, const Ray& ray, const SurfaceHit& hit,
-                                          const Path& path, Sampler& sampler, const Split* split) const {
+RayEngine::Result RayEngine::shadeEmitter(const EmitterMaterial& m, const Texturing& tx, const Ray& ray,
+                                          const SurfaceHit& hit, const Path& path, Sampler& sampler,
+                                          const Split* split) const {
   const bool shadow = path.ancestry & kShadowBits;
   const double rod = hit.rod(ray);
   const Result black{rad::Color{}, hit.t};
@@ -41,7 +42,7 @@ RayEngine::Result RayEngine::shadeEmitter(const EmitterMaterial& m, const Ray& r
   if (hidden || rod < 0) return black;  // the back of a source is black
   if (m.kind == EmitterKind::spotlight && outsideSpot(m, -ray.dir_world)) return black;
   Accum acc{{}, split};
-  if (computes(split, ComponentId::direct)) acc.add(ComponentId::direct, m.radiance);
+  if (computes(split, ComponentId::direct)) acc.add(ComponentId::direct, mul(m.radiance, texture(tx, ray, hit, path).color));
   return {acc.total, hit.t};
 }
 

@@ -9,8 +9,9 @@ namespace engine {
 
 using namespace shade_detail;
 
-RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Ray& ray, const SurfaceHit& hit,
-                                        const Path& path, Sampler& sampler, const Split* split) const {
+RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Texturing& tx, const Ray& ray,
+                                        const SurfaceHit& hit, const Path& path, Sampler& sampler,
+                                        const Split* split) const {
   const bool shadow = path.ancestry & kShadowBits;
   double rod = hit.rod(ray);
   if (!options_.back_faces_visible && rod <= 0) return passThrough(ray, hit, path, sampler, split);
@@ -20,9 +21,13 @@ RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Ray& ray, 
   Sampler& transmission_stream =
       componentStream(split, ComponentId::glass_transmission, sampler, transmission_storage);
   Sampler& reflection_stream = componentStream(split, ComponentId::glass_reflection, sampler, reflection_storage);
+  PatternState pattern = texture(tx, ray, hit, path);
   Vec3 normal = hit.normal_world;
-  if (rod < 0) normal = -normal, rod = -rod;
-  const double pdot = std::max(rod, 1e-9);
+  if (rod < 0) normal = -normal, rod = -rod, pattern.perturbation = -pattern.perturbation;
+  const bool textured = pattern.perturbation.squaredNorm() > kTiny * kTiny;
+  double perturbed_dot = rod;
+  if (textured) perturbed_dot = perturbedNormal(normal, rod, pattern.perturbation, ray.dir_world, normal);
+  const double pdot = std::max(perturbed_dot, 1e-9);
   const double n = m.refractive_index;
   const double cos2 = std::sqrt((1.0 - 1.0 / (n * n)) + pdot * pdot / (n * n));  // cosine inside the pane
   std::array<double, 3> t;
@@ -41,14 +46,22 @@ RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Ray& ray, 
       coef[i] = static_cast<float>(0.5 * (1 - rs) * (1 - rs) * d / (1 - rs * rs * d * d) +
                                    0.5 * (1 - rp) * (1 - rp) * d / (1 - rp * rp * d * d));
     }
+    coef = mul(coef, pattern.color);
     noteCoefficient(split, ComponentId::glass_transmission, coef);
     Path child;
     if (computes(split, ComponentId::glass_transmission) &&
         spawn(path, hit.t, RayKind::trans, &coef, child, transmission_stream)) {
       routeNoise(split, ComponentId::glass_transmission, child);
-      const Result r = traceRay(continuation(ray, hit, ray.dir_world), child, transmission_stream, nullptr);
+      // A texture bends the transmitted ray (not shadow and ambient rays).
+      const bool bends = textured && !(path.ancestry & (kShadowBits | kAmbientBits));
+      Vec3 dir = ray.dir_world;
+      if (bends) {
+        const Vec3 d = ray.dir_world + 2.0 * (1.0 - n) * pattern.perturbation;
+        if (d.squaredNorm() > 0) dir = d.normalized();
+      }
+      const Result r = traceRay(continuation(ray, hit, dir), child, transmission_stream, nullptr);
       acc.add(ComponentId::glass_transmission, mul(r.color, coef));
-      transmitted_distance = hit.t + r.distance;
+      if (!bends) transmitted_distance = hit.t + r.distance;
     }
   }
   if (shadow) return {acc.total, transmitted_distance};
@@ -68,7 +81,7 @@ RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Ray& ray, 
     const Result r = traceRay(rayFrom(hit.point_world, dir), child, reflection_stream, nullptr);
     reflected = mul(r.color, coef);
     acc.add(ComponentId::glass_reflection, reflected);
-    if (hit.flat) reflected_distance = hit.t + r.distance;
+    if (hit.flat && (!textured || (path.ancestry & kAmbientBits))) reflected_distance = hit.t + r.distance;
   }
   const bool mirror_like = rad::brightness(reflected) > 0.5 * rad::brightness(acc.total);
   return {acc.total, std::min(kHuge, mirror_like ? reflected_distance : transmitted_distance)};

@@ -11,12 +11,13 @@ namespace {
 
 using parser::Type;
 
-// Every type the engine renders today. Patterns, textures, mixtures and the
-// programmable materials come later; the scene names the first one used.
+// Every type the engine renders today (patterns, textures and mixtures are
+// engine/shading/pattern.h's); the scene names the first other one used.
 constexpr std::array kSupported{
     Type::polygon, Type::cone,    Type::sphere, Type::ring,     Type::cylinder, Type::cup,   Type::bubble,
     Type::tube,    Type::instance, Type::mesh,  Type::alias,    Type::plastic,  Type::metal, Type::glass,
     Type::trans,   Type::glow,    Type::source, Type::light,    Type::illum,    Type::spotlight, Type::mirror,
+    Type::brightfunc, Type::colorfunc, Type::texfunc, Type::mixfunc,
 };
 
 rad::Color colorOf(const parser::Object& o) {

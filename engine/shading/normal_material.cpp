@@ -26,9 +26,11 @@ double fresnelEstimate(double cosine) { return std::exp(-5.85 * cosine) - 0.0028
 // material's reflectance into specular, transmitted and diffuse parts.
 struct RayEngine::NormalHit {
   const NormalMaterial& m;
+  rad::Color color;            // the material's colour times the patterns'
+  bool textured = false;       // a texture perturbs the normal
   const Ray& ray;
   const SurfaceHit& hit;
-  Vec3 normal;                 // the surface normal, facing the arriving ray
+  Vec3 normal;                 // the (perturbed) surface normal, facing the arriving ray
   Vec3 v;                      // the arriving direction
   double rod = 0;              // cosine between -v and normal (> 0)
   double pdot = 0;             // rod, kept non-zero for the transmission highlight
@@ -38,16 +40,20 @@ struct RayEngine::NormalHit {
   bool has_tspec = false, tspec_below = false;  // below -st: counted with the diffuse part
   bool has_rspec = false, rspec_below = false;
   rad::Color specular_color{};
-  Vec3 transmitted_dir = Vec3::Zero();  // undeviated (no textures)
+  Vec3 transmitted_dir = Vec3::Zero();  // deviated by a texture, except for shadow and ambient rays
 };
 
-RayEngine::NormalHit RayEngine::describeNormal(const NormalMaterial& m, const Ray& ray, const SurfaceHit& hit,
-                                               const Vec3& normal, double rod) const {
-  NormalHit n{m, ray, hit, normal, ray.dir_world};
+RayEngine::NormalHit RayEngine::describeNormal(const NormalMaterial& m, const PatternState& pattern,
+                                               const Ray& ray, const SurfaceHit& hit, const Vec3& normal,
+                                               double rod, const Path& path) const {
+  NormalHit n{m, mul(m.color, pattern.color), false, ray, hit, normal, ray.dir_world};
   n.rod = rod;
   n.pure = m.roughness2 <= kTiny;
-  n.flat = hit.flat;  // no textures yet, so a flat object stays flat
-  n.pdot = std::max(rod, 0.001);
+  n.textured = pattern.perturbation.squaredNorm() > kTiny * kTiny;
+  double pdot = rod;
+  if (n.textured) pdot = perturbedNormal(normal, rod, pattern.perturbation, ray.dir_world, n.normal);
+  n.flat = hit.flat && !n.textured;
+  n.pdot = std::max(pdot, 0.001);
   n.rspec = m.specularity;
   if (n.pure && n.rspec >= kFresnelThreshold) {
     n.fresnel = fresnelEstimate(n.pdot);
@@ -63,6 +69,10 @@ RayEngine::NormalHit RayEngine::describeNormal(const NormalMaterial& m, const Ra
     }
   }
   n.transmitted_dir = n.v;
+  if (n.has_tspec && n.textured && !(path.ancestry & (kShadowBits | kAmbientBits))) {
+    const Vec3 d = n.v - pattern.perturbation;
+    if (d.dot(normal) < -kTiny) n.transmitted_dir = d.normalized();
+  }
   n.rdiff = 1.0 - n.trans - n.rspec;
   if (n.rspec > kTiny) {
     n.has_rspec = true;
@@ -70,25 +80,27 @@ RayEngine::NormalHit RayEngine::describeNormal(const NormalMaterial& m, const Ra
       n.specular_color = grey(n.rspec);
     } else if (n.fresnel > kTiny) {
       const double d = m.specularity * (1.0 - n.fresnel);
-      for (int i = 0; i < 3; ++i) n.specular_color[i] = static_cast<float>(n.fresnel + m.color[i] * d);
+      for (int i = 0; i < 3; ++i) n.specular_color[i] = static_cast<float>(n.fresnel + n.color[i] * d);
     } else {
-      n.specular_color = scaled(m.color, n.rspec);
+      n.specular_color = scaled(n.color, n.rspec);
     }
     n.rspec_below = !n.pure && options_.specular_threshold >= n.rspec - kTiny;
   }
   return n;
 }
 
-RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray, const SurfaceHit& hit,
-                                         const Path& path, Sampler& sampler, const Split* split) const {
+RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Texturing& tx, const Ray& ray,
+                                         const SurfaceHit& hit, const Path& path, Sampler& sampler,
+                                         const Split* split) const {
   const bool shadow = path.ancestry & kShadowBits;
   if (shadow && !m.has_transmission) return {rad::Color{}, hit.t};  // opaque to shadow rays
   double rod = hit.rod(ray);
   Vec3 normal = hit.normal_world;
-  if (rod < 0) {
-    if (!options_.back_faces_visible) return passThrough(ray, hit, path, sampler, split);
-    normal = -normal, rod = -rod;
-  }
+  if (rod < 0 && !options_.back_faces_visible) return passThrough(ray, hit, path, sampler, split);
+  // Patterns see the surface as it is; a back side is then turned to face
+  // the ray, perturbation and all (flipsurface()).
+  PatternState pattern = texture(tx, ray, hit, path);
+  if (rod < 0) normal = -normal, rod = -rod, pattern.perturbation = -pattern.perturbation;
   if (capture(split, ray, hit, path)) return {};
   // Each component's random stream at a first hit (the ray's own below it).
   Sampler spec_storage = sampler, gloss_storage = sampler, diffuse_storage = sampler, direct_storage = sampler;
@@ -96,7 +108,7 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
   Sampler& gloss_stream = componentStream(split, ComponentId::indirect_glossy, sampler, gloss_storage);
   Sampler& diffuse_stream = componentStream(split, ComponentId::indirect_diffuse, sampler, diffuse_storage);
   Sampler& direct_stream = componentStream(split, ComponentId::direct, sampler, direct_storage);
-  const NormalHit n = describeNormal(m, ray, hit, normal, rod);
+  const NormalHit n = describeNormal(m, pattern, ray, hit, normal, rod, path);
   Accum acc{{}, split};
   Result result;
   result.distance = hit.t;
@@ -118,7 +130,7 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Ray& ray
 // Pure specular transmission: one straight-through ray (shadow rays too).
 void RayEngine::normalSpecularTransmission(const NormalHit& n, const Path& path, Sampler& sampler,
                                            const Split* split, Accum& acc, double& distance) const {
-  rad::Color coef = scaled(n.m.color, n.tspec);
+  rad::Color coef = scaled(n.color, n.tspec);
   noteCoefficient(split, ComponentId::indirect_specular, coef);
   Path child;
   if (computes(split, ComponentId::indirect_specular) &&
@@ -151,7 +163,7 @@ void RayEngine::normalGlossy(const NormalHit& n, const Path& path, Sampler& samp
                              Accum& acc) const {
   if (n.pure) return;
   const bool reflects = n.has_rspec && !n.rspec_below, transmits = n.has_tspec && !n.tspec_below;
-  const rad::Color& color = n.m.color;
+  const rad::Color& color = n.color;
   if (reflects) noteCoefficient(split, ComponentId::indirect_glossy, n.specular_color);
   if (transmits) noteCoefficient(split, ComponentId::indirect_glossy, scaled(color, n.tspec));
   if (!(reflects || transmits) || !computes(split, ComponentId::indirect_glossy)) return;
@@ -223,7 +235,7 @@ void RayEngine::normalGlossy(const NormalHit& n, const Path& path, Sampler& samp
 void RayEngine::normalDiffuse(const NormalHit& n, const Path& path, Sampler& sampler, const Split* split,
                               Accum& acc) const {
   const bool wanted = computes(split, ComponentId::indirect_diffuse);
-  const rad::Color& color = n.m.color;
+  const rad::Color& color = n.color;
   if (n.rdiff > kTiny) {
     rad::Color coef = scaled(color, n.rdiff);
     if (n.rspec_below) coef += n.specular_color;  // unsampled gloss goes with the ambient
@@ -246,7 +258,7 @@ void RayEngine::normalDiffuse(const NormalHit& n, const Path& path, Sampler& sam
 // specular highlights.
 rad::Color RayEngine::normalSourceCoefficient(const NormalHit& n, const Vec3& l, double omega) const {
   rad::Color out;
-  const rad::Color& color = n.m.color;
+  const rad::Color& color = n.color;
   const double ldot = n.normal.dot(l);
   if (ldot < 0 ? n.trans <= kTiny : n.trans >= 1.0 - kTiny) return out;  // wrong side
   double lrdiff = n.rdiff, ltdiff = n.tdiff;

@@ -31,8 +31,12 @@ Path primaryPath(double travelled) {
 
 RayEngine::RayEngine(const parser::Scene& scene, const RenderOptions& options, Intersector intersector,
                      double scene_size, const Vec3& scene_min)
-    : scene_(scene), options_(options), intersect_(intersector), scene_size_(scene_size) {
-  materials_ = buildMaterials(scene);
+    : scene_(scene),
+      options_(options),
+      intersect_(intersector),
+      scene_size_(scene_size),
+      materials_(buildMaterials(scene)),
+      patterns_(scene, options.function_path) {
   lights_ = buildLightSources(scene, materials_, options_);
   if (options_.max_reflections <= 0 && options_.min_weight <= 0)
     throw parser::SceneError("zero ray weight in Russian roulette (-lr <= 0 needs -lw > 0)");
@@ -107,7 +111,9 @@ RayEngine::Result RayEngine::traceRay(const Ray& ray, const Path& path, Sampler&
 
 RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler,
                                       const Split* split) const {
-  const std::int32_t material = scene_.objects()[static_cast<std::size_t>(hit.object)].material;
+  const std::int32_t modifier = scene_.objects()[static_cast<std::size_t>(hit.object)].modifier;
+  if (modifier == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
+  const std::int32_t material = patterns_.entry(modifier).material;
   if (material == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
   // -i: view rays (and rays passed straight on from them) measure irradiance:
   // transparent materials are skipped, opaque non-emitters become a
@@ -120,25 +126,95 @@ RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, con
     if (!std::holds_alternative<EmitterMaterial>(params)) {
       static constexpr auto kPiF = static_cast<float>(kPi);
       static constexpr NormalMaterial kLambertian{{kPiF, kPiF, kPiF}, 0, 0, 0, 0, false, false};
-      return shadeNormal(kLambertian, ray, hit, path, sampler, split);
+      return shadeNormal(kLambertian, Texturing{}, ray, hit, path, sampler, split);
     }
   }
-  return shadeMaterial(material, ray, hit, path, sampler, split);
+  return shadeMaterial(modifier, ray, hit, path, sampler, split);
 }
 
-RayEngine::Result RayEngine::shadeMaterial(std::int32_t material, const Ray& ray, const SurfaceHit& hit,
-                                           const Path& path, Sampler& sampler, const Split* split) const {
-  const MaterialParams& params = materials_[static_cast<std::size_t>(material)];
+RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, const SurfaceHit& hit,
+                                           const Path& path, Sampler& sampler, const Split* split,
+                                           const PatternState& incoming) const {
+  const Patterns::Entry& e = patterns_.entry(entry);
+  PatternState state = incoming;
+  if (e.before_count > 0) patterns_.applyBefore(e, patternHit(ray, hit, path), state);
+  if (e.material == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
+  if (const Patterns::Mixture* mix = patterns_.mixture(e.material))
+    return shadeMixture(*mix, state, ray, hit, path, sampler, split);
+  const Texturing tx{&e, state};
+  const MaterialParams& params = materials_[static_cast<std::size_t>(e.material)];
   return std::visit(
       [&](const auto& m) -> Result {
         using T = std::decay_t<decltype(m)>;
-        if constexpr (std::is_same_v<T, NormalMaterial>) return shadeNormal(m, ray, hit, path, sampler, split);
-        else if constexpr (std::is_same_v<T, GlassMaterial>) return shadeGlass(m, ray, hit, path, sampler, split);
-        else if constexpr (std::is_same_v<T, MirrorMaterial>) return shadeMirror(m, ray, hit, path, sampler, split);
-        else if constexpr (std::is_same_v<T, EmitterMaterial>) return shadeEmitter(m, ray, hit, path, sampler, split);
+        if constexpr (std::is_same_v<T, NormalMaterial>) return shadeNormal(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, GlassMaterial>) return shadeGlass(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, MirrorMaterial>) return shadeMirror(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, EmitterMaterial>) return shadeEmitter(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);
+}
+
+PatternHit RayEngine::patternHit(const Ray& ray, const SurfaceHit& hit, const Path& path) const {
+  const bool shadow = path.ancestry & kShadowBits;
+  return PatternHit{&ray, &hit, path.eye_distance, shadow ? path.eye_distance - path.shadow_origin : 0.0};
+}
+
+PatternState RayEngine::texture(const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path) const {
+  PatternState state = tx.before;
+  if (tx.entry && tx.entry->after_count > 0) patterns_.applyAfter(*tx.entry, patternHit(ray, hit, path), state);
+  return state;
+}
+
+// raymixture(): each side shaded with its share of the ray's weight, a side
+// without a material letting the ray through, the results mixed. At a first
+// hit each side fills a split of its own, mixed into the ray's.
+RayEngine::Result RayEngine::shadeMixture(const Patterns::Mixture& mix, const PatternState& state, const Ray& ray,
+                                          const SurfaceHit& hit, const Path& path, Sampler& sampler,
+                                          const Split* split) const {
+  double coef = patterns_.mixtureCoefficient(mix, patternHit(ray, hit, path));
+  if (!(coef >= 0)) return passThrough(ray, hit, path, sampler, split);  // compute error: no material
+  coef = std::min(coef, 1.0);
+  struct Side {
+    Components radiance;
+    std::array<rad::Color, kComponentCount> coefficient{};
+    std::array<double, kComponentCount> variance{};
+    Result result;
+  };
+  const auto shadeSide = [&](std::int32_t entry, double share, Side& out) {
+    Path p = path;
+    p.weight *= share;
+    Split own;
+    const Split* s = nullptr;
+    if (split) {
+      own = *split;
+      own.radiance = &out.radiance;
+      own.coefficient = split->coefficient ? &out.coefficient : nullptr;
+      own.variance = split->variance ? &out.variance : nullptr;
+      s = &own;
+    }
+    out.result = entry == parser::kVoid ? passThrough(ray, hit, p, sampler, s)
+                                        : shadeMaterial(entry, ray, hit, p, sampler, s, state);
+  };
+  Side fore, back;
+  if (coef > kTiny) shadeSide(mix.fore, coef, fore);
+  if (coef < 1.0 - kTiny) shadeSide(mix.back, 1.0 - coef, back);
+  if (split) {
+    for (std::size_t k = 0; k < kComponentCount; ++k) {
+      split->radiance->radiance[k] += scaled(fore.radiance.radiance[k], coef) +
+                                      scaled(back.radiance.radiance[k], 1.0 - coef);
+      if (split->coefficient)
+        (*split->coefficient)[k] += scaled(fore.coefficient[k], coef) + scaled(back.coefficient[k], 1.0 - coef);
+      if (split->variance)
+        (*split->variance)[k] += coef * coef * fore.variance[k] + (1 - coef) * (1 - coef) * back.variance[k];
+    }
+  }
+  Result r;
+  r.color = scaled(fore.result.color, coef) + scaled(back.result.color, 1.0 - coef);
+  const double bf = coef * rad::brightness(fore.result.color), bb = (1 - coef) * rad::brightness(back.result.color);
+  r.distance = coef <= kTiny ? back.result.distance : coef >= 1.0 - kTiny || bf > bb ? fore.result.distance
+                                                                                     : back.result.distance;
+  return r;
 }
 
 // raytrans(): the ray continues unchanged behind the surface, whatever the
@@ -195,8 +271,8 @@ RayEngine::Result RayEngine::escape(const Ray& ray, const Path& path, Sampler& s
   hit.point_world = ray.origin_world + kHuge * ray.dir_world;
   hit.normal_world = -ray.dir_world;
   hit.object = s.object;
-  const auto& m = std::get<EmitterMaterial>(materials_[static_cast<std::size_t>(s.material)]);
-  Result r = shadeEmitter(m, ray, hit, path, sampler, split);
+  Result r = shadeMaterial(scene_.objects()[static_cast<std::size_t>(s.object)].modifier, ray, hit, path, sampler,
+                           split);
   r.distance = kHuge;
   return r;
 }

@@ -15,6 +15,7 @@
 #include "engine/shading/components.h"
 #include "engine/shading/light_source.h"
 #include "engine/shading/material.h"
+#include "engine/shading/pattern.h"
 #include "engine/ray.h"
 #include "engine/render_options.h"
 #include "engine/sharded_counter.h"
@@ -68,6 +69,7 @@ class RayEngine {
     int aimed_source = -1;        // rsrc: the source a shadow ray (or its continuation) is aimed at
     double eye_distance = 0;      // path length from the primary's origin to this ray's origin
     int ambient_depth = 0;        // ambient calculations in progress above this ray (rdepth)
+    double shadow_origin = 0;     // shadow rays: eye_distance where the shadow ray started (for Ts)
     // Where the Monte Carlo variance of this ray's ambient estimates goes
     // (the first-hit component it contributes to; null: not wanted). Only
     // estimates at ambient depth 0 add to it: deeper ones' noise is in the
@@ -98,19 +100,34 @@ class RayEngine {
 
   Result traceRay(const Ray& ray, const Path& path, Sampler& sampler, const Split* split) const;
 
+  // What a material shader applies when Radiance's raytexture() would: the
+  // material's own patterns (after those met on the way to it, `before`).
+  struct Texturing {
+    const Patterns::Entry* entry = nullptr;
+    PatternState before;
+  };
+
  private:
   Result shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler, const Split* split) const;
-  Result shadeMaterial(std::int32_t material, const Ray& ray, const SurfaceHit& hit, const Path& path,
-                       Sampler& sampler, const Split* split) const;
+  // rayshade(): shades the ray with the material reached from object
+  // `entry` (a surface's modifier, an alternate, a mixture's side), the
+  // patterns on the way included; `incoming` is what patterns before it left.
+  Result shadeMaterial(std::int32_t entry, const Ray& ray, const SurfaceHit& hit, const Path& path,
+                       Sampler& sampler, const Split* split, const PatternState& incoming = {}) const;
+  Result shadeMixture(const Patterns::Mixture& mix, const PatternState& state, const Ray& ray, const SurfaceHit& hit,
+                      const Path& path, Sampler& sampler, const Split* split) const;
+  // raytexture(): the pattern state a material shades with.
+  PatternState texture(const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path) const;
+  PatternHit patternHit(const Ray& ray, const SurfaceHit& hit, const Path& path) const;
   Result escape(const Ray& ray, const Path& path, Sampler& sampler, const Split* split) const;
   Result passThrough(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler,
                      const Split* split) const;
   // The normal materials' parts (normal_material.cpp).
   struct NormalHit;
-  Result shadeNormal(const NormalMaterial& m, const Ray& ray, const SurfaceHit& hit, const Path& path,
+  Result shadeNormal(const NormalMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
                      Sampler& sampler, const Split* split) const;
-  NormalHit describeNormal(const NormalMaterial& m, const Ray& ray, const SurfaceHit& hit, const Vec3& normal,
-                           double rod) const;
+  NormalHit describeNormal(const NormalMaterial& m, const PatternState& pattern, const Ray& ray,
+                           const SurfaceHit& hit, const Vec3& normal, double rod, const Path& path) const;
   void normalSpecularTransmission(const NormalHit& n, const Path& path, Sampler& sampler, const Split* split,
                                   Accum& acc, double& distance) const;
   void normalSpecularReflection(const NormalHit& n, const Path& path, Sampler& sampler, const Split* split,
@@ -119,11 +136,11 @@ class RayEngine {
   void normalDiffuse(const NormalHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
   rad::Color normalSourceCoefficient(const NormalHit& n, const Vec3& l, double omega) const;
   void normalDirect(const NormalHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
-  Result shadeGlass(const GlassMaterial& m, const Ray& ray, const SurfaceHit& hit, const Path& path,
+  Result shadeGlass(const GlassMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
                     Sampler& sampler, const Split* split) const;
-  Result shadeMirror(const MirrorMaterial& m, const Ray& ray, const SurfaceHit& hit, const Path& path,
+  Result shadeMirror(const MirrorMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
                      Sampler& sampler, const Split* split) const;
-  Result shadeEmitter(const EmitterMaterial& m, const Ray& ray, const SurfaceHit& hit, const Path& path,
+  Result shadeEmitter(const EmitterMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
                       Sampler& sampler, const Split* split) const;
 
   // rayorigin(): the child's path; false when -lr/-lw (or roulette) stop it.
@@ -141,7 +158,8 @@ class RayEngine {
                      double* noise_sink) const;
   // srcvalue(): the radiance of source `index` along `ray`, tested against
   // that source (and, for virtual ones, the mirrors relaying it) only.
-  rad::Color sourceRadiance(int index, const Ray& ray, int depth) const;
+  // `path` is the shadow ray's (its lengths feed the source's patterns).
+  rad::Color sourceRadiance(int index, const Ray& ray, const Path& path, int depth) const;
 
   // A surface's coefficient for a light-source sample (dirnorm()): direction
   // and solid angle to colour. Non-owning, like Intersector.
@@ -162,6 +180,7 @@ class RayEngine {
   Intersector intersect_;
   double scene_size_;
   std::vector<MaterialParams> materials_;
+  Patterns patterns_;
   LightSources lights_;
   // One cache shared by all threads (lock-free lookups, see ambient_cache.h).
   std::unique_ptr<AmbientCalculator> ambient_;

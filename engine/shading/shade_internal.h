@@ -45,6 +45,24 @@ inline Ray continuation(const Ray& ray, const SurfaceHit& hit, const Vec3& dir) 
   return r;
 }
 
+// raynormal(): the normal plus a texture's perturbation, kept on the side
+// of the surface the ray arrived at; returns its cosine with the ray.
+inline double perturbedNormal(const Vec3& normal, double rod, const Vec3& perturbation, const Vec3& dir, Vec3& out) {
+  out = normal + perturbation;
+  const double length = out.norm();
+  if (length == 0) {
+    out = normal;
+    return rod;
+  }
+  out /= length;
+  double dot = -out.dot(dir);
+  if ((dot > 0) != (rod > 0)) {
+    out += 2.0 * dot * dir;
+    dot = -dot;
+  }
+  return dot;
+}
+
 using Split = RayEngine::Split;
 using Path = RayEngine::Path;
 

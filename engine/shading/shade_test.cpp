@@ -1,6 +1,5 @@
-// The ray calculation on analytic cases, with a brute-force intersector over
-// the scene's polygons, rings, spheres and cylinders so that these tests do
-// not depend on the Embree geometry.
+// The ray calculation on analytic cases (test_world.h's brute-force
+// intersector, so that these tests do not depend on the Embree geometry).
 #include "engine/shading/shade.h"
 
 #include <gtest/gtest.h>
@@ -9,83 +8,13 @@
 #include <string>
 
 #include "engine/tracer.h"
+#include "engine/shading/test_world.h"
 #include "parser/error.h"
 
 namespace engine {
 namespace {
 
-struct World {
-  parser::Scene scene;
-  std::vector<std::pair<std::int32_t, ObjectShape>> shapes;
-
-  explicit World(const std::string& text) : scene(parser::parseText(text, "t.rad")) {
-    const auto& objects = scene.objects();
-    for (std::size_t i = 0; i < objects.size(); ++i) {
-      if (!parser::isSurface(objects[i].type)) continue;
-      if (auto s = makeShape(objects[i])) shapes.emplace_back(static_cast<std::int32_t>(i), std::move(*s));
-    }
-  }
-  static std::optional<SurfaceHit> hit(const void* context, const Ray& ray) {
-    const auto& self = *static_cast<const World*>(context);
-    std::optional<SurfaceHit> best;
-    for (const auto& [object, shape] : self.shapes) {
-      Ray r = ray;
-      if (best) r.tmax = best->t;
-      Vec3 n;
-      if (const auto t = shape.intersect(r, &n)) {
-        SurfaceHit h;
-        h.t = *t;
-        h.point_world = ray.origin_world + *t * ray.dir_world;
-        h.normal_world = n;
-        h.object = object;
-        h.flat = shape.kind == ObjectShape::Kind::polygon || shape.kind == ObjectShape::Kind::ring;
-        best = h;
-      }
-    }
-    return best;
-  }
-  RayEngine engine(const RenderOptions& options = {}) const {
-    return RayEngine(scene, options, Intersector{this, &World::hit}, 10.0);
-  }
-};
-
-Ray ray(Vec3 origin, Vec3 dir) {
-  Ray r;
-  r.origin_world = origin;
-  r.dir_world = dir.normalized();
-  return r;
-}
-
-rad::Color traceOnce(const RayEngine& e, const Ray& r, const RayState& state = {}) {
-  Sampler s(0, 0);
-  return e.trace(r, state, s).radiance;
-}
-
-std::string square(const std::string& mod, const std::string& name, double x0, double y0, double x1, double y1,
-                   double z, bool up = true) {
-  std::string s = mod + " polygon " + name + " 0 0 12 ";
-  auto v = [&](double x, double y) {
-    s += std::to_string(x) + ' ' + std::to_string(y) + ' ' + std::to_string(z) + ' ';
-  };
-  if (up) v(x0, y0), v(x1, y0), v(x1, y1), v(x0, y1);
-  else v(x0, y0), v(x0, y1), v(x1, y1), v(x1, y0);
-  return s + "\n";
-}
-
-double solidAngle(double full_angle_deg) { return 2 * kPi * (1 - std::cos(full_angle_deg * kPi / 360)); }
-
-void expectColor(const rad::Color& got, double r, double g, double b, double rel = 2e-6) {
-  EXPECT_NEAR(got[0], r, rel * std::abs(r) + 1e-12);
-  EXPECT_NEAR(got[1], g, rel * std::abs(g) + 1e-12);
-  EXPECT_NEAR(got[2], b, rel * std::abs(b) + 1e-12);
-}
-
-const std::string kSun = "void light sunl 0 0 3 1e4 1e4 1e4\n";
-
-std::string sunAt(Vec3 d, double angle = 0.5) {
-  return "sunl source sun 0 0 4 " + std::to_string(d.x()) + ' ' + std::to_string(d.y()) + ' ' +
-         std::to_string(d.z()) + ' ' + std::to_string(angle) + "\n";
-}
+using namespace test_world;
 
 // The W-G-M-D highlight of §4.1 step 11, written out again for the checks.
 double highlight(double alpha2, const Vec3& l, const Vec3& v, const Vec3& n, double omega, bool flat, double dj = 0) {
@@ -443,11 +372,11 @@ TEST(Shade, DeterministicAndComponentsSum) {
 
 TEST(Shade, UnsupportedTypeNamesFirstUse) {
   try {
-    const World w("void plastic p 0 0 5 .5 .5 .5 0 0\nvoid brightfunc bf 2 x . 0 0\nbf plastic q 0 0 5 1 1 1 0 0\n");
+    const World w("void plastic p 0 0 5 .5 .5 .5 0 0\nvoid antimatter am 1 p 0 0\nam sphere s 0 0 4 0 0 0 1\n");
     (void)w.engine();
     FAIL() << "no error";
   } catch (const parser::SceneError& e) {
-    EXPECT_EQ(std::string(e.what()), "type 'brightfunc' not supported yet: first used at t.rad:2");
+    EXPECT_EQ(std::string(e.what()), "type 'antimatter' not supported yet: first used at t.rad:2");
   }
   EXPECT_THROW((void)World("void light l 0 0 3 1 1 1\nl cone c 0 0 0 0 0 1 1 .5\n").engine(), parser::SceneError);
   RenderOptions o;  // Russian roulette needs a weight to promote survivors to

@@ -54,6 +54,7 @@ void RenderSession::prepare() {
   scene_options.commands.raypath = cmd_.raypath;
   scene_ = std::make_unique<parser::Scene>(parser::parseFiles(cmd_.scene_files, scene_options));
   RenderOptions render = cmd_.render;
+  render.function_path = cmd_.raypath;
   if (render.uncorrelated)
     render.seed = static_cast<std::uint64_t>(
         std::chrono::system_clock::now().time_since_epoch().count());
