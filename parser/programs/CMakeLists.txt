@@ -1,5 +1,9 @@
-# Drop-in xform and genbox over the parser library.
+# Drop-in xform, genbox, gensky and gendaylit over the parser library.
 add_executable(xform xform_main.cpp)
 target_link_libraries(xform PRIVATE parser)
 add_executable(genbox genbox_main.cpp)
 target_link_libraries(genbox PRIVATE parser)
+add_executable(gensky gensky_main.cpp)
+target_link_libraries(gensky PRIVATE parser)
+add_executable(gendaylit gendaylit_main.cpp)
+target_link_libraries(gendaylit PRIVATE parser)

@@ -1,0 +1,10 @@
+# gensky and gendaylit against real Radiance's outputs for the same command
+# lines (tests/data/sky, made by its make_expected.sh), one test per case.
+if(TARGET gensky AND TARGET gendaylit)
+  add_executable(sky_conformance_test ${CMAKE_CURRENT_LIST_DIR}/sky_conformance_test.cpp)
+  target_link_libraries(sky_conformance_test PRIVATE GTest::gtest_main)
+  target_compile_definitions(sky_conformance_test PRIVATE CAPICT_SKY_DATA="${CMAKE_CURRENT_LIST_DIR}/data/sky"
+                             SKY_BIN_DIR="$<TARGET_FILE_DIR:gensky>")
+  add_dependencies(sky_conformance_test gensky gendaylit)
+  gtest_discover_tests(sky_conformance_test DISCOVERY_TIMEOUT 60)
+endif()
