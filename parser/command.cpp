@@ -12,7 +12,9 @@
 #include <pthread.h>
 
 #include "parser/error.h"
+#include "parser/gendaylit.h"
 #include "parser/genbox.h"
+#include "parser/gensky.h"
 #include "parser/xform.h"
 
 extern char** environ;
@@ -28,8 +30,12 @@ bool isShellSpecial(char c) {
 }
 
 bool isInProcess(const std::vector<std::string>& stage) {
-  return !stage.empty() && (stage[0] == "xform" || stage[0] == "genbox");
+  return !stage.empty() &&
+         (stage[0] == "xform" || stage[0] == "genbox" || stage[0] == "gensky" || stage[0] == "gendaylit");
 }
+
+// What the no_shell policy's refusals say runs instead.
+constexpr const char* kInProcessNames = "only xform, genbox, gensky and gendaylit run, in-process";
 
 // Closes a file descriptor when it goes out of scope.
 struct Fd {
@@ -219,7 +225,7 @@ std::string runCommand(const std::string& line, const CommandContext& ctx) {
   for (const auto& s : stages) any_in_process |= isInProcess(s);
   if (!any_in_process) {
     if (ctx.policy == CommandPolicy::no_shell)
-      throw SceneError("shell commands are refused (only xform and genbox run, in-process)");
+      throw SceneError(std::string("shell commands are refused (") + kInProcessNames + ")");
     return runShell(line, ctx.cwd, nullptr);
   }
   std::string data;
@@ -227,11 +233,16 @@ std::string runCommand(const std::string& line, const CommandContext& ctx) {
   for (const auto& stage : stages) {
     if (stage[0] == "genbox") {
       data = genbox(stage);
+    } else if (stage[0] == "gensky") {
+      // Their warnings (stderr for the real programs) are not kept.
+      data = gensky(stage).text;
+    } else if (stage[0] == "gendaylit") {
+      data = gendaylit(stage).text;
     } else if (stage[0] == "xform") {
       data = xform(stage, have_input ? &data : nullptr, inner);
     } else {
       if (ctx.policy == CommandPolicy::no_shell)
-        throw SceneError("shell command '" + stage[0] + "' refused (only xform and genbox run, in-process)");
+        throw SceneError("shell command '" + stage[0] + "' refused (" + kInProcessNames + ")");
       // Re-quote the words for the shell, each in single quotes.
       std::string cmd;
       for (const auto& w : stage) {

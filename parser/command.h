@@ -1,8 +1,9 @@
 #pragma once
-// Inline commands ("!cmd" lines). Pipelines made only of xform and genbox
-// stages run in-process through our own implementations (each stage's output
-// is the next one's standard input); anything else runs through /bin/sh -c in
-// the context's directory, as Radiance's popen() does.
+// Inline commands ("!cmd" lines). The xform, genbox, gensky and gendaylit
+// stages of a pipeline run in-process through our own implementations (each
+// stage's output is the next one's standard input; the generators' warnings
+// are not kept); anything else runs through /bin/sh -c in the context's
+// directory, as Radiance's popen() does.
 #include <string>
 #include <vector>
 
@@ -12,8 +13,8 @@
 namespace parser {
 
 enum class CommandPolicy {
-  all,              // in-process xform/genbox, everything else through /bin/sh
-  no_shell,         // only in-process xform/genbox; any shell command is an error
+  all,              // in-process xform/genbox/gensky/gendaylit, everything else through /bin/sh
+  no_shell,         // only those in-process; any shell command is an error
 };
 
 struct CommandContext {
