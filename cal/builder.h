@@ -50,8 +50,12 @@ class ProgramBuilder {
   ExpressionId addExpression(std::string text, std::string context, std::string where);
   // A function a primitive names (colorpict's red/green/blue function, a data
   // type's func), looked up in `context`, which must take `arity` arguments.
+  // With `fewer_allowed`, it is called as Radiance's funvalue() calls one:
+  // with `arity` values, of which a function of fewer parameters takes the
+  // first ones (a function material's brdf(x, y, z), given the direction to a
+  // light source and its solid angle).
   FunctionRef addFunctionReference(std::string name, std::string context, int arity,
-                                   std::string where);
+                                   std::string where, bool fewer_allowed = false);
 
   // For rcalc: $N input columns in expressions and $N = expr outputs in
   // sources (otherwise both are errors).

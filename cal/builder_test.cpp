@@ -113,6 +113,31 @@ TEST(CalBuilder, FunctionReferences) {
   EXPECT_EQ(ref_error("atan2", 1), "room.rad:4: colorpict 'c': 'atan2' takes 2 arguments, not 1 argument");
 }
 
+// Radiance's funvalue(): a material's brdf is given the light's direction and
+// solid angle, and a function of fewer parameters takes the first values.
+TEST(CalBuilder, FunctionReferencesMayTakeFewerValues) {
+  ProgramBuilder b;
+  b.addSource({"m.cal", "three(x, y, z) = x + 10 * y + 100 * z; four(x, y, z, w) = w; k() = 7;", "m"});
+  const FunctionRef three = b.addFunctionReference("three", "m", 4, "plasfunc 'p'", true);
+  const FunctionRef four = b.addFunctionReference("four", "m", 4, "plasfunc 'p'", true);
+  const FunctionRef k = b.addFunctionReference("k", "m", 4, "plasfunc 'p'", true);
+  const FunctionRef root = b.addFunctionReference("sqrt", "m", 4, "plasfunc 'p'", true);
+  const Program p = std::move(b).build();
+  Context c(p);
+  const std::vector<double> given{1, 2, 3, 4};
+  EXPECT_EQ(call(p, c, three, given), 321);
+  EXPECT_EQ(call(p, c, four, given), 4);
+  EXPECT_EQ(call(p, c, k, given), 7);
+  EXPECT_EQ(call(p, c, root, std::vector<double>{16, 2, 3, 4}), 4);
+  EXPECT_THROW(call(p, c, three, std::vector<double>{1, 2, 3}), std::invalid_argument);
+
+  // More parameters than values is still an error when the scene is loaded.
+  ProgramBuilder e;
+  e.addSource({"m.cal", "five(a, b, c, d, e) = e;", "m"});
+  e.addFunctionReference("five", "m", 4, "room.rad:2: plasfunc 'p'", true);
+  EXPECT_EQ(buildError(std::move(e)), "room.rad:2: plasfunc 'p': 'five' takes 5 arguments, not 4 arguments");
+}
+
 TEST(CalBuilder, HostFunctions) {
   ProgramBuilder b;
   const HostId px = b.addHostVariable("Px");

@@ -50,6 +50,7 @@ struct ProgramBuilder::State {
     std::string context;
     int arity = 0;
     std::string where;
+    bool fewer_allowed = false;
   };
   std::vector<Source> sources;
   std::set<std::pair<std::string, std::string>> loaded;
@@ -102,8 +103,8 @@ ExpressionId ProgramBuilder::addVariableIfDefined(std::string name, std::string 
 }
 
 FunctionRef ProgramBuilder::addFunctionReference(std::string name, std::string context, int arity,
-                                                 std::string where) {
-  state_->references.push_back({std::move(name), std::move(context), arity, std::move(where)});
+                                                 std::string where, bool fewer_allowed) {
+  state_->references.push_back({std::move(name), std::move(context), arity, std::move(where), fewer_allowed});
   return FunctionRef{static_cast<int32_t>(state_->references.size() - 1)};
 }
 
@@ -641,6 +642,9 @@ class Linker {
       Program::Reference out;
       out.where = r.where;
       out.callee.arity = r.arity;
+      out.callee.taken = r.arity;
+      // Whether a callee of `n` parameters can take this reference's values.
+      const auto fits = [&](int n) { return n == r.arity || (r.fewer_allowed && n >= 0 && n < r.arity); };
       const std::string context = canonicalContext(r.context);
       const auto fail = [&](const std::string& reason) { throw CalError(r.where, 0, 0, reason); };
       const auto wrong = [&](const std::string& takes) {
@@ -649,7 +653,8 @@ class Linker {
       if (const std::optional<int32_t> d = findDefinition(r.name, context)) {
         const Program::Definition& def = p_.defs_[*d];
         if (!def.is_function) fail("'" + r.name + "' is a variable, not a function");
-        if (def.params != r.arity) wrong(plural(def.params, "argument"));
+        if (!fits(def.params)) wrong(plural(def.params, "argument"));
+        out.callee.taken = def.params;
         if (std::any_of(def.function_params.begin(), def.function_params.end(), [](int32_t a) { return a >= 0; })) {
           fail("'" + r.name + "' takes a function as an argument");
         }
@@ -658,13 +663,15 @@ class Linker {
         roots_.push_back({*d, r.where});
       } else if (const std::optional<int32_t> h = findHost(host_function_index_, r.name, context)) {
         const int arity = p_.host_functions_[*h].arity;
-        if (arity >= 0 && arity != r.arity) wrong(plural(arity, "argument"));
+        if (arity >= 0 && !fits(arity)) wrong(plural(arity, "argument"));
+        if (arity >= 0) out.callee.taken = arity;
         out.callee.kind = Program::Callee::Kind::host;
         out.callee.index = *h;
       } else if (const Builtin* b = findBuiltin(r.name)) {
-        if (r.arity < b->min_args || (b->max_args >= 0 && r.arity > b->max_args)) {
+        if (r.arity < b->min_args || (b->max_args >= 0 && r.arity > b->max_args && !r.fewer_allowed)) {
           wrong(b->max_args < 0 ? "at least " + plural(b->min_args, "argument") : plural(b->min_args, "argument"));
         }
+        if (b->max_args >= 0) out.callee.taken = std::min(r.arity, b->max_args);
         out.callee.kind = Program::Callee::Kind::builtin;
         out.callee.op = b->op;
       } else {

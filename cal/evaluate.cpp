@@ -266,6 +266,7 @@ class Evaluator {
       throw std::invalid_argument("cal: the function reference takes " + std::to_string(callee.arity) +
                                   " arguments");
     }
+    args = args.first(static_cast<size_t>(callee.taken));
     if (callee.kind == Program::Callee::Kind::definition) return topCall(program, context, callee.index, args);
     reset(program, context);
     Evaluator evaluator(program, context);

@@ -139,7 +139,8 @@ class Program {
     enum class Kind : uint8_t { definition, builtin, host } kind = Kind::definition;
     Op op = Op::number;  // builtin
     int32_t index = -1;  // definition or host function
-    int32_t arity = 0;
+    int32_t arity = 0;   // the values a call gives
+    int32_t taken = 0;   // the first of them the callee takes (fewer_allowed)
   };
 
   const std::vector<Node>& nodes() const { return nodes_; }

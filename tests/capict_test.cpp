@@ -131,6 +131,49 @@ floor polygon carpet 0 0 12 0 0 .01  4 0 .01  4 4 .01  0 4 .01
   EXPECT_LT(worst, 1e-3);
 }
 
+// Function materials split as the README says: their ambient parts are
+// indirect diffuse, their parts towards the sources direct, BRTDfunc's
+// reflection glass reflection and what is seen through it glass
+// transmission. Every spacing 1 still gives tpict's picture, with the
+// ambient calculation too (uncached: capict fills an irradiance cache in
+// another order), and the breakable buffers hold their share.
+TEST_F(Capict, FunctionMaterialsEverySpacingOneEqualsTpict) {
+  write("fm.cal", R"(lobe(x, y, z) = A5 * max(0, x*(Dx + 2*RdotP*NxP) + y*(Dy + 2*RdotP*NyP) + z*(Dz + 2*RdotP*NzP)) ^ A6;
+through(x, y, z, w) = if(x*NxP + y*NyP + z*NzP, lobe(x, y, z), A7 * max(0, x*Dx + y*Dy + z*Dz) ^ 8);
+coat_r = .08 + .5 * (1 - RdotP) ^ 5;
+coat_t = .6 * RdotP * CgP;
+glow(x, y, z) = .3 * abs(x*NxP + y*NyP + z*NzP);
+)");
+  write("fm.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void light panel 0 0 3 20 20 20
+void plasfunc pf 2 lobe fm.cal 0 6 .7 .3 .2 .1 3 20
+void metfunc mf 4 lobe fm.cal -rz 30 0 6 .8 .7 .5 .6 5 10
+void transfunc tf 2 through fm.cal 0 7 .6 .8 .6 .05 .6 .5 1
+void colorfunc tint 4 1 .8 .9 .
+0
+0
+tint BRTDfunc coat 10 coat_r coat_r coat_r coat_t coat_t coat_t glow glow 0 fm.cal 0
+9 .05 .05 .05 .1 .1 .1 .04 .04 .04
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+pf sphere ball 0 0 4 1.3 2 .6 .5
+mf sphere metball 0 0 4 2.8 2.6 .5 .4
+tf polygon veil 0 0 12 .3 3 .1  1.3 3 .1  1.3 3 1.5  .3 3 1.5
+coat polygon pane 0 0 12 2.2 1.2 .1  3.4 1.2 .1  3.4 1.2 1.4  2.2 1.2 1.4
+)");
+  for (const std::string& ambient : {std::string("-ab 0 -av .05 .05 .05"), std::string("-ab 1 -aa 0 -ad 32 -as 0")}) {
+    const rad::Picture t = render("tpict", ambient, "fm.rad");
+    const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1 -oe fm.exr", "fm.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
+    for (const char* buffer : {"indirect_diffuse", "glass_reflection"}) {
+      double sum = 0;
+      for (const auto& p : rad::readExrFile((dir_ / "fm.exr").string(), buffer).pixels) sum += p[1];
+      EXPECT_GT(sum, 0.0) << buffer << " " << ambient;
+    }
+  }
+}
+
 TEST_F(Capict, BuffersSumToTheComposite) {
   const rad::Picture c = render("capict", "-oc parts -oe all.exr -om map");
   // The EXR holds floats: its composite is the sum of its layers exactly.

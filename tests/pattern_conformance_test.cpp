@@ -1,6 +1,6 @@
 // tpict against real rpict on scenes of our own that use function files,
-// patterns, textures, mixtures and (as they arrive) data, pictures, text and
-// function materials (issue 14). tests/data/patterns/NAME_rpict.hdr was
+// patterns, textures, mixtures, function materials and (as they arrive) data,
+// pictures and text (issue 14). tests/data/patterns/NAME_rpict.hdr was
 // rendered by make_references.sh there (README.md gives the commands), direct
 // only and deterministic; ours, run the same way, must have the mean
 // luminance within 1% and no fewer pixels within 5% than rpict against
@@ -67,7 +67,7 @@ TEST_P(PatternConformance, MatchesRpict) {
   EXPECT_GE(within5, s.rpict_within5 - 0.01) << text;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, PatternConformance, ::testing::Values(Scene{"functions", 0.9789}),
+INSTANTIATE_TEST_SUITE_P(Scenes, PatternConformance, ::testing::Values(Scene{"functions", 0.9789}, Scene{"materials", 1.0}),
                          [](const ::testing::TestParamInfo<Scene>& i) { return i.param.name; });
 
 }  // namespace

@@ -17,15 +17,19 @@ namespace engine {
 
 // The tracer's components, in the order a primary ray's radiance is summed.
 // Emission and light seen through mirrors or glass are part of the
-// non-breakable ones.
+// non-breakable ones. Function materials split as their closest kin:
+// plasfunc, metfunc and transfunc as plastic's diffuse part (their brdf is
+// evaluated towards light sources only, in `direct`; no specular rays), and
+// BRTDfunc, the coated glazing of Radiance's glaze, as glass: what it lets
+// through is glass_transmission and its reflection glass_reflection.
 enum class ComponentId : std::uint8_t {
-  direct,              // light sources (virtual ones included) and emission
+  direct,              // light sources (virtual ones included) and emission; function materials' brdf
   mirror,              // mirror reflection
-  glass_transmission,  // light through glass
-  indirect_diffuse,    // ambient light reflected and transmitted (the -av term at -ab 0)
+  glass_transmission,  // light through glass, and BRTDfunc's transmission ray
+  indirect_diffuse,    // ambient light reflected and transmitted (the -av term at -ab 0), function materials' too
   indirect_specular,   // pure specular reflection and transmission rays of plastic, metal, trans
   indirect_glossy,     // rough specular rays
-  glass_reflection,    // light reflected by glass
+  glass_reflection,    // light reflected by glass, and BRTDfunc's reflection ray
   count,
 };
 inline constexpr int kComponentCount = static_cast<int>(ComponentId::count);

@@ -160,4 +160,18 @@ void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, 
   }
 }
 
+void RayEngine::directAt(const SurfaceHit& hit, const Vec3& normal, const Path& path, Sampler& sampler,
+                         const Split* split, Accum& acc, SourceCoefficient coefficient) const {
+  if (split && !split->wants(ComponentId::direct)) return;
+  Path here = path;
+  here.eye_distance += hit.t;
+  if (!split) {
+    direct(hit.point_world, normal, here, acc, sampler, coefficient);
+    return;
+  }
+  Accum own{{}, split};
+  direct(hit.point_world, normal, here, own, sampler, coefficient);
+  acc.total += own.total;
+}
+
 }  // namespace engine

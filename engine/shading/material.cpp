@@ -17,11 +17,14 @@ constexpr std::array kSupported{
     Type::polygon, Type::cone,    Type::sphere, Type::ring,     Type::cylinder, Type::cup,   Type::bubble,
     Type::tube,    Type::instance, Type::mesh,  Type::alias,    Type::plastic,  Type::metal, Type::glass,
     Type::trans,   Type::glow,    Type::source, Type::light,    Type::illum,    Type::spotlight, Type::mirror,
-    Type::brightfunc, Type::colorfunc, Type::texfunc, Type::mixfunc,
+    Type::brightfunc, Type::colorfunc, Type::texfunc, Type::mixfunc, Type::plasfunc, Type::metfunc,
+    Type::transfunc, Type::BRTDfunc,
 };
 
-rad::Color colorOf(const parser::Object& o) {
-  return {static_cast<float>(o.reals[0]), static_cast<float>(o.reals[1]), static_cast<float>(o.reals[2])};
+// The colour in real arguments first .. first + 2.
+rad::Color colorOf(const parser::Object& o, std::size_t first = 0) {
+  return {static_cast<float>(o.reals[first]), static_cast<float>(o.reals[first + 1]),
+          static_cast<float>(o.reals[first + 2])};
 }
 
 [[noreturn]] void fail(const parser::Scene& scene, const parser::Object& o, const std::string& what) {
@@ -40,8 +43,61 @@ std::int32_t alternateOf(const parser::Scene& scene, const parser::Object& o) {
   return material == parser::kVoid ? kVoidAlternate : material;
 }
 
-MaterialParams decode(const parser::Scene& scene, const parser::Object& o) {
+// plasfunc, metfunc, transfunc: 2+ brdf funcfile [transform], 0, 4+ (6+ for
+// transfunc) red green blue rspec [trans tspec] A.. (m_brdf2's checks).
+FunctionMaterial decodeFunction(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
+  FunctionMaterial m;
+  m.kind = o.type == Type::metfunc     ? FunctionMaterial::Kind::metal
+           : o.type == Type::transfunc ? FunctionMaterial::Kind::trans
+                                       : FunctionMaterial::Kind::plastic;
+  const bool trans = m.kind == FunctionMaterial::Kind::trans;
+  if (o.strings.size() < 2 || o.reals.size() < (trans ? 6u : 4u)) fail(scene, o, "bad # arguments");
+  m.color = colorOf(o);
+  m.specularity = o.reals[3];
+  if (trans) {
+    m.transmissivity = o.reals[4] * (1.0 - m.specularity);
+    m.trans_specular = m.transmissivity * o.reals[5];
+  }
+  m.args = o.reals;
+  const std::string context = functions.functionFile(o, 1);
+  m.transform = functions.transform(o, 1);
+  m.brdf = functions.function(o, 0, context, 4);
+  return m;
+}
+
+// BRTDfunc: 10+ rrefl grefl brefl rtrns gtrns btrns rbrtd gbrtd bbrtd funcfile
+// [transform], 0, 9+ front, back and transmitted diffuse colours, A10..
+BrtdfMaterial decodeBrtdf(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
+  if (o.strings.size() < 10 || o.reals.size() < 9) fail(scene, o, "bad # arguments");
+  BrtdfMaterial m;
+  m.front_diffuse = colorOf(o, 0);
+  m.back_diffuse = colorOf(o, 3);
+  m.transmitted_diffuse = colorOf(o, 6);
+  m.args = o.reals;
+  const std::string context = functions.functionFile(o, 9);
+  m.transform = functions.transform(o, 9);
+  for (std::size_t i = 0; i < 3; ++i) {
+    m.reflection[i] = functions.expression(o, i, context);
+    m.transmission[i] = functions.expression(o, 3 + i, context);
+    m.transparent |= o.strings[3 + i] != "0";
+    const std::string_view name = o.strings[6 + i];
+    m.zero[i] = name == "0";
+    for (std::size_t j = 0; j < i && !m.zero[i] && m.same[i] < 0; ++j)
+      if (o.strings[6 + j] == name) m.same[i] = static_cast<std::int8_t>(j);
+    if (!m.zero[i] && m.same[i] < 0) m.directional[i] = functions.function(o, 6 + i, context, 4);
+  }
+  m.directional_given = !o.strings[6].empty() && o.strings[6].front() != '0';
+  return m;
+}
+
+MaterialParams decode(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
   switch (o.type) {
+    case Type::plasfunc:
+    case Type::metfunc:
+    case Type::transfunc:
+      return decodeFunction(scene, o, functions);
+    case Type::BRTDfunc:
+      return decodeBrtdf(scene, o, functions);
     case Type::plastic:
     case Type::metal:
     case Type::trans: {
@@ -108,15 +164,22 @@ MaterialParams decode(const parser::Scene& scene, const parser::Object& o) {
 
 }  // namespace
 
-std::vector<MaterialParams> buildMaterials(const parser::Scene& scene) {
+std::vector<MaterialParams> buildMaterials(const parser::Scene& scene, FunctionCompiler& functions) {
   if (auto message = scene.firstUnsupported(kSupported)) throw parser::SceneError(*message);
   const auto& objects = scene.objects();
   std::vector<MaterialParams> table(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const parser::Object& o = objects[i];
-    if (parser::isMaterial(o.type)) table[i] = decode(scene, o);
+    if (parser::isMaterial(o.type)) table[i] = decode(scene, o, functions);
   }
   return table;
+}
+
+bool isTransparent(const MaterialParams& m) {
+  if (std::holds_alternative<GlassMaterial>(m)) return true;
+  if (const auto* n = std::get_if<NormalMaterial>(&m)) return n->has_transmission;
+  if (const auto* b = std::get_if<BrtdfMaterial>(&m)) return b->transparent;
+  return false;
 }
 
 }  // namespace engine

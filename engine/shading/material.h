@@ -2,11 +2,14 @@
 // Per-material parameters, decoded once from the scene's real arguments so
 // that shading a hit is an index and a std::visit, never a string lookup.
 // scene-format.md §4 gives the argument lists and their meaning.
+#include <array>
 #include <cstdint>
+#include <span>
 #include <variant>
 #include <vector>
 
 #include "engine/ray.h"
+#include "engine/shading/pattern.h"
 #include "parser/scene.h"
 #include "rad/color.h"
 
@@ -53,13 +56,56 @@ struct EmitterMaterial {
   std::int32_t alternate = kNoAlternate;  // illum only
 };
 
-using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial>;
+// plasfunc, metfunc, transfunc (Radiance's m_brdf2):
+// a diffuse part from the colour, and a specular part towards light sources
+// only, the function `brdf` of the direction to the source (x, y, z in the
+// function's coordinates) and its solid angle. No specular rays are traced:
+// the specular share of the reflectance goes with the ambient.
+struct FunctionMaterial {
+  enum class Kind : std::uint8_t { plastic, metal, trans };
+  Kind kind = Kind::plastic;
+  rad::Color color;
+  double specularity = 0;     // rspec: A4
+  double transmissivity = 0;  // trans: A5 (1 - rspec), transfunc only
+  double trans_specular = 0;  // tspec: trans A6
+  std::span<const double> args;  // every real argument, for arg(n)
+  FunctionTransform transform;
+  cal::FunctionRef brdf;      // called with (x, y, z, omega)
+};
+
+// BRTDfunc (Radiance's m_brdf): specular reflection and transmission rays
+// whose colours are expressions, a directional part towards light sources
+// (one function per channel of the direction and solid angle), and diffuse
+// reflection (front and back) and transmission.
+struct BrtdfMaterial {
+  std::array<cal::ExpressionId, 3> reflection{};    // rrefl grefl brefl
+  std::array<cal::ExpressionId, 3> transmission{};  // rtrns gtrns btrns
+  // rbrtd gbrtd bbrtd: each channel's function, or, as Radiance spares the
+  // work, the value of an earlier channel naming the same function (`same`
+  // its index, else -1), or 0 when the string is "0" (`zero`).
+  std::array<cal::FunctionRef, 3> directional{};
+  std::array<std::int8_t, 3> same{-1, -1, -1};
+  std::array<bool, 3> zero{};
+  bool directional_given = false;  // the first function string does not start with '0'
+  bool transparent = false;        // a transmission string other than "0" (Radiance's istransp)
+  rad::Color front_diffuse, back_diffuse, transmitted_diffuse;
+  std::span<const double> args;
+  FunctionTransform transform;
+};
+
+using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
+                                    FunctionMaterial, BrtdfMaterial>;
 
 // One MaterialParams per scene object, filled for material objects (and
 // aliases standing for one), std::monostate elsewhere. Throws
 // parser::SceneError for the first object the engine cannot render and for
-// bad argument counts.
-std::vector<MaterialParams> buildMaterials(const parser::Scene& scene);
+// bad argument counts. Function materials compile their expressions and
+// functions with `functions`.
+std::vector<MaterialParams> buildMaterials(const parser::Scene& scene, FunctionCompiler& functions);
+
+// Radiance's istransp(): a material rays may see through (rpict -i passes
+// through it; a mirror's alternate of this kind is shown to every ray).
+bool isTransparent(const MaterialParams& m);
 
 // Radiance's spotout() for a local spotlight: true when the emission
 // direction (from the source towards the receiver, unit) lies outside the cone.

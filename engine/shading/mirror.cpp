@@ -20,11 +20,8 @@ RayEngine::Result RayEngine::shadeMirror(const MirrorMaterial& m, const Texturin
     const bool pass_ok = rod < 0 || !(path.ancestry & (kAmbientBits | kSpecularBits));
     if (m.alternate >= 0) {
       if (pass_ok) return shadeMaterial(m.alternate, ray, hit, path, sampler, split);
-      const MaterialParams& alt = materials_[static_cast<std::size_t>(m.alternate)];
-      const bool transparent = std::holds_alternative<GlassMaterial>(alt) ||
-                               (std::holds_alternative<NormalMaterial>(alt) &&
-                                std::get<NormalMaterial>(alt).has_transmission);
-      if (transparent) return shadeMaterial(m.alternate, ray, hit, path, sampler, split);
+      if (isTransparent(materials_[static_cast<std::size_t>(m.alternate)]))
+        return shadeMaterial(m.alternate, ray, hit, path, sampler, split);
     } else if (pass_ok) {
       return passThrough(ray, hit, path, sampler, split);
     }

@@ -287,12 +287,9 @@ rad::Color RayEngine::normalSourceCoefficient(const NormalHit& n, const Vec3& l,
   return out;
 }
 
-// The direct light, with the source coefficients above. At a first hit the
-// shadow-test threshold (-dt) sees the direct light only, so that the direct
-// component does not depend on the others.
+// The direct light, with the source coefficients above.
 void RayEngine::normalDirect(const NormalHit& n, const Path& path, Sampler& sampler, const Split* split,
                              Accum& acc) const {
-  if (split && !split->wants(ComponentId::direct)) return;
   struct Context {
     const RayEngine* engine;
     const NormalHit* hit;
@@ -302,15 +299,7 @@ void RayEngine::normalDirect(const NormalHit& n, const Path& path, Sampler& samp
                                         const auto* x = static_cast<const Context*>(c);
                                         return x->engine->normalSourceCoefficient(*x->hit, l, omega);
                                       }};
-  Path here = path;
-  here.eye_distance += n.hit.t;
-  if (!split) {
-    direct(n.hit.point_world, n.normal, here, acc, sampler, coefficient);
-    return;
-  }
-  Accum own{{}, split};
-  direct(n.hit.point_world, n.normal, here, own, sampler, coefficient);
-  acc.total += own.total;
+  directAt(n.hit, n.normal, path, sampler, split, acc, coefficient);
 }
 
 }  // namespace engine

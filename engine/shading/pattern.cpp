@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -20,14 +21,18 @@ namespace {
 using parser::Type;
 
 // The ray variables every function sees, in the order of Radiance's
-// channels ($1..$27 in func.c): what Patterns supplies as host variables.
+// channels ($1..$27 in func.c), then the variables function materials set
+// (setbrdfunc(); 0 for patterns): what Patterns supplies as host variables.
 enum Channel : int {
   kDx, kDy, kDz, kNx, kNy, kNz, kPx, kPy, kPz, kT, kRdot, kS, kTx, kTy, kTz,
-  kIx, kIy, kIz, kJx, kJy, kJz, kKx, kKy, kKz, kTs, kLu, kLv, kChannelCount
+  kIx, kIy, kIz, kJx, kJy, kJz, kKx, kKy, kKz, kTs, kLu, kLv,
+  kNxP, kNyP, kNzP, kRdotP, kCrP, kCgP, kCbP, kChannelCount
 };
 constexpr std::array<const char*, kChannelCount> kChannelNames{
-    "Dx", "Dy", "Dz", "Nx", "Ny", "Nz", "Px", "Py", "Pz", "T",  "Rdot", "S",  "Tx", "Ty",
-    "Tz", "Ix", "Iy", "Iz", "Jx", "Jy", "Jz", "Kx", "Ky", "Kz", "Ts",   "Lu", "Lv"};
+    "Dx", "Dy", "Dz", "Nx", "Ny", "Nz", "Px",  "Py",    "Pz",  "T",   "Rdot", "S",
+    "Tx", "Ty", "Tz", "Ix", "Iy", "Iz", "Jx",  "Jy",    "Jz",  "Kx",  "Ky",   "Kz",
+    "Ts", "Lu", "Lv", "NxP", "NyP", "NzP", "RdotP", "CrP", "CgP", "CbP"};
+static_assert(kChannelCount == Patterns::kHostCount);
 
 // Evaluation depth for patterns: well inside a render thread's stack.
 constexpr int kPatternMaxDepth = 2000;
@@ -101,7 +106,7 @@ struct Patterns::Step {
   std::int32_t fore_first = 0, fore_count = 0, back_first = 0, back_count = 0;
 };
 
-namespace {
+namespace pattern_detail {
 
 // Collects everything the scene's functions need, then compiles it once.
 class Builder {
@@ -109,7 +114,10 @@ class Builder {
   Builder(const parser::Scene& scene, const std::string& function_path)
       : scene_(scene), function_path_(function_path) {}
 
+  // rayinit.cal and the host variables, before anything else is compiled.
   void loadLibrary() {
+    if (library_loaded_) return;
+    library_loaded_ = true;
     const auto found = rad::findOnRaypath("rayinit.cal", function_path_);
     if (!found) throw rad::IoError("cannot find function file \"rayinit.cal\" (searched " + function_path_ + ")");
     cal_.addSource({*found, readWhole(*found), ""});
@@ -148,6 +156,12 @@ class Builder {
     return cal_.addExpression(std::string(o.strings[arg]), context, describe(scene_, o));
   }
 
+  cal::FunctionRef function(const parser::Object& o, std::size_t arg, const std::string& context, int given) {
+    return cal_.addFunctionReference(std::string(o.strings[arg]), context, given, describe(scene_, o), true);
+  }
+
+  bool libraryLoaded() const { return library_loaded_; }
+
   cal::Program build() && {
     try {
       return std::move(cal_).build();
@@ -162,9 +176,32 @@ class Builder {
   cal::ProgramBuilder cal_;
   std::vector<cal::HostId> hosts_;
   std::unordered_map<std::string, bool> loaded_;
+  bool library_loaded_ = false;
 };
 
-}  // namespace
+}  // namespace pattern_detail
+
+using pattern_detail::Builder;
+
+std::string FunctionCompiler::functionFile(const parser::Object& o, std::size_t file_arg) {
+  builder_->loadLibrary();
+  return builder_->loadFunctionFile(o, file_arg);
+}
+
+FunctionTransform FunctionCompiler::transform(const parser::Object& o, std::size_t file_arg) {
+  return builder_->transformOf(o, file_arg);
+}
+
+cal::ExpressionId FunctionCompiler::expression(const parser::Object& o, std::size_t arg, const std::string& context) {
+  builder_->loadLibrary();
+  return builder_->expression(o, arg, context);
+}
+
+cal::FunctionRef FunctionCompiler::function(const parser::Object& o, std::size_t arg, const std::string& context,
+                                            int given) {
+  builder_->loadLibrary();
+  return builder_->function(o, arg, context, given);
+}
 
 bool Patterns::handles(Type t) {
   return t == Type::brightfunc || t == Type::colorfunc || t == Type::texfunc || t == Type::mixfunc;
@@ -174,7 +211,8 @@ Patterns::~Patterns() = default;
 Patterns::Patterns(Patterns&&) noexcept = default;
 Patterns& Patterns::operator=(Patterns&&) noexcept = default;
 
-Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
+Patterns::Patterns(const parser::Scene& scene, const std::string& function_path,
+                   const std::function<void(FunctionCompiler&)>& materials)
     : scene_(&scene), id_(next_patterns_id.fetch_add(1)) {
   const auto& objects = scene.objects();
   const auto n = static_cast<std::int32_t>(objects.size());
@@ -184,7 +222,10 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
   const auto flags = [&](std::int32_t i) { return parser::typeInfo(at(i).type).flags; };
 
   Builder builder(scene, function_path);
-  bool library_loaded = false;
+  if (materials) {
+    FunctionCompiler compiler(builder);
+    materials(compiler);
+  }
   std::vector<std::int32_t> step_of(objects.size(), -1);
   std::vector<char> walked(objects.size(), 0);
   std::vector<char> reaches(objects.size(), 0);  // 1: no, 2: yes (mixture sides reach a material)
@@ -244,7 +285,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
     if (step_of[static_cast<std::size_t>(m)] >= 0) return step_of[static_cast<std::size_t>(m)];
     const parser::Object& o = at(m);
     if (!handles(o.type)) fail(scene, o, "type not supported yet");
-    if (!library_loaded) builder.loadLibrary(), library_loaded = true;
+    builder.loadLibrary();
     Step s;
     s.object = m;
     s.args = o.reals;
@@ -332,7 +373,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
   }
   for (std::int32_t i = 0; i < n; ++i)
     if (!walked[static_cast<std::size_t>(i)]) entries_[static_cast<std::size_t>(i)].material = at(i).material;
-  if (library_loaded) program_ = std::make_unique<cal::Program>(std::move(builder).build());
+  if (builder.libraryLoaded()) program_ = std::make_unique<cal::Program>(std::move(builder).build());
 }
 
 const Patterns::Mixture* Patterns::mixture(std::int32_t material) const {
@@ -343,18 +384,34 @@ const Patterns::Mixture* Patterns::mixture(std::int32_t material) const {
 
 namespace {
 
-// The calling thread's evaluation context for one Patterns.
+// The calling thread's evaluation context for one Patterns, what it was
+// last set up for (a MaterialScope's token, 0 for anything else) and the
+// warnings its evaluations have given.
 struct ThreadContext {
   std::uint64_t owner = 0;
   std::unique_ptr<cal::Context> context;
+  std::uint64_t bound = 0;
+  std::uint64_t next_token = 0;
+  mutable std::uint64_t warnings = 0;
 };
 
-cal::Context& threadContext(const cal::Program& program, std::uint64_t owner) {
+ThreadContext& threadState(const cal::Program& program, std::uint64_t owner) {
   thread_local ThreadContext tc;
   if (tc.owner != owner) {
     tc.context = std::make_unique<cal::Context>(program, kPatternMaxDepth);
+    tc.context->setWarnings({&tc, [](const void* data, std::string_view) {
+                               ++static_cast<const ThreadContext*>(data)->warnings;
+                             }});
     tc.owner = owner;
+    tc.bound = 0;
   }
+  return tc;
+}
+
+// The context for a pattern's evaluation (which leaves no MaterialScope set up).
+cal::Context& threadContext(const cal::Program& program, std::uint64_t owner) {
+  ThreadContext& tc = threadState(program, owner);
+  tc.bound = 0;
   return *tc.context;
 }
 
@@ -454,6 +511,46 @@ double Patterns::mixtureCoefficient(const Mixture& m, const PatternHit& at) cons
   context.setHosts(c);
   const double coef = cal::evaluate(*program_, context, s.expressions[0]);
   return std::isfinite(coef) ? coef : -1.0;
+}
+
+Patterns::MaterialScope Patterns::materialScope(const PatternHit& at, const FunctionTransform& xf,
+                                                std::span<const double> args, const MaterialVariables& v) const {
+  MaterialScope scope;
+  scope.patterns_ = this;
+  scope.args_ = args;
+  channels(at, xf, scope.hosts_);
+  const Vec3 n = functionDirection(xf, v.perturbed_normal_world);
+  scope.hosts_[kNxP] = n[0];
+  scope.hosts_[kNyP] = n[1];
+  scope.hosts_[kNzP] = n[2];
+  scope.hosts_[kRdotP] = v.perturbed_dot;
+  for (int i = 0; i < 3; ++i) scope.hosts_[static_cast<std::size_t>(kCrP + i)] = v.color[i];
+  scope.token_ = ++threadState(*program_, id_).next_token;
+  return scope;
+}
+
+void Patterns::MaterialScope::bind() {
+  ThreadContext& tc = threadState(*patterns_->program_, patterns_->id_);
+  if (tc.bound == token_) return;
+  tc.context->setArguments(args_);
+  tc.context->setHosts(hosts_);
+  tc.bound = token_;
+}
+
+double Patterns::MaterialScope::value(cal::ExpressionId e) {
+  bind();
+  ThreadContext& tc = threadState(*patterns_->program_, patterns_->id_);
+  const std::uint64_t before = tc.warnings;
+  const double v = cal::evaluate(*patterns_->program_, *tc.context, e);
+  return tc.warnings == before && std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
+}
+
+double Patterns::MaterialScope::call(cal::FunctionRef f, std::span<const double> values) {
+  bind();
+  ThreadContext& tc = threadState(*patterns_->program_, patterns_->id_);
+  const std::uint64_t before = tc.warnings;
+  const double v = cal::call(*patterns_->program_, *tc.context, f, values);
+  return tc.warnings == before && std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace engine

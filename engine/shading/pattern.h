@@ -14,7 +14,9 @@
 // material's own ("after").
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
@@ -50,14 +52,67 @@ struct FunctionTransform {
   bool identity = true;
 };
 
+// A direction in a function's coordinates (the ray variables' D and N, the
+// light directions function materials are given): chanvalue()'s rule.
+inline Vec3 functionDirection(const FunctionTransform& xf, const Vec3& d) {
+  const auto& m = xf.inverse.m;
+  const double s = xf.inverse.scale;
+  return {(d[0] * m[0][0] + d[1] * m[1][0] + d[2] * m[2][0]) / s, (d[0] * m[0][1] + d[1] * m[1][1] + d[2] * m[2][1]) / s,
+          (d[0] * m[0][2] + d[1] * m[1][2] + d[2] * m[2][2]) / s};
+}
+
+// The variables function materials add to the ray's (Radiance's
+// setbrdfunc()): NxP NyP NzP, the perturbed normal facing the ray; RdotP,
+// its cosine with the ray; CrP CgP CbP, the material's colour times its
+// patterns'.
+struct MaterialVariables {
+  Vec3 perturbed_normal_world{0, 0, 1};
+  double perturbed_dot = 0;
+  rad::Color color{1.f, 1.f, 1.f};
+};
+
+namespace pattern_detail {
+class Builder;
+}
+
+// What function materials (plasfunc, metfunc, transfunc, BRTDfunc, the data
+// kinds) compile into the scene's one program, while Patterns is made.
+// Errors are parser::SceneErrors naming the object (at once, or when the
+// program is linked) and rad::IoErrors for files that cannot be read.
+class FunctionCompiler {
+ public:
+  // Loads the function file that string argument `file_arg` names (once per
+  // context; "." is no file) and gives the context its names are in.
+  std::string functionFile(const parser::Object& o, std::size_t file_arg);
+  // The transform after the function file (from string argument file_arg + 1).
+  FunctionTransform transform(const parser::Object& o, std::size_t file_arg);
+  // String argument `arg` as an expression in `context`.
+  cal::ExpressionId expression(const parser::Object& o, std::size_t arg, const std::string& context);
+  // The function string argument `arg` names, called with `given` values
+  // (funvalue(): a function of fewer parameters takes the first ones).
+  cal::FunctionRef function(const parser::Object& o, std::size_t arg, const std::string& context, int given);
+
+ private:
+  friend class Patterns;
+  explicit FunctionCompiler(pattern_detail::Builder& builder) : builder_(&builder) {}
+  pattern_detail::Builder* builder_;
+};
+
 class Patterns {
  public:
+  // The host variables every function is given: the ray variables and the
+  // MaterialVariables.
+  static constexpr std::size_t kHostCount = 34;
+
   // Throws parser::SceneError (an object's bad arguments, an undefined
   // modifier) and rad::IoError (a function file that cannot be found or
   // read); cal errors become SceneErrors naming the object.
   // `function_path` is where function files are looked for (RAYPATH
-  // semantics, the toolchain's library last).
-  Patterns(const parser::Scene& scene, const std::string& function_path);
+  // semantics, the toolchain's library last). `materials`, when given, is
+  // called first, to compile the function materials' expressions and
+  // functions into the same program.
+  Patterns(const parser::Scene& scene, const std::string& function_path,
+           const std::function<void(FunctionCompiler&)>& materials = {});
   ~Patterns();
   Patterns(Patterns&&) noexcept;
   Patterns& operator=(Patterns&&) noexcept;
@@ -90,6 +145,31 @@ class Patterns {
   // The mixture a material index stands for, or null.
   const Mixture* mixture(std::int32_t material) const;
   double mixtureCoefficient(const Mixture& m, const PatternHit& at) const;
+
+  // A function material's evaluations at a hit, as Radiance's setbrdfunc()
+  // prepares them: the ray variables (`at`) in the material's coordinates,
+  // its real arguments for arg(n) and the MaterialVariables. The values are
+  // set in the calling thread's context when first needed and again after
+  // anything else was evaluated there (a source's pattern between two source
+  // samples), so that evaluations in between share cached variables.
+  class MaterialScope {
+   public:
+    MaterialScope() = default;  // evaluates nothing until one from materialScope() is assigned
+    // NaN when the evaluation is not a number or warned (a division by
+    // zero, a domain error): Radiance's "compute error".
+    double value(cal::ExpressionId e);
+    double call(cal::FunctionRef f, std::span<const double> values);
+
+   private:
+    friend class Patterns;
+    void bind();
+    const Patterns* patterns_ = nullptr;
+    std::span<const double> args_;
+    std::array<double, kHostCount> hosts_{};
+    std::uint64_t token_ = 0;
+  };
+  MaterialScope materialScope(const PatternHit& at, const FunctionTransform& xf, std::span<const double> args,
+                              const MaterialVariables& v) const;
 
   // The toolchain-facing list of the types this file renders.
   static bool handles(parser::Type t);

@@ -6,8 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "engine/shading/test_world.h"
@@ -18,28 +16,6 @@ namespace engine {
 namespace {
 
 using namespace test_world;
-
-// A folder of function files for one test, searched before the toolchain's
-// library (where rayinit.cal is).
-class FunctionFiles {
- public:
-  FunctionFiles() {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("capict_pattern_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  ~FunctionFiles() { std::filesystem::remove_all(dir_); }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
-  RenderOptions options() const {
-    RenderOptions o;
-    o.function_path = dir_.string() + ":" + CAPICT_SOURCE_DIR "/lib";
-    return o;
-  }
-
- private:
-  std::filesystem::path dir_;
-};
 
 const double kOmega = solidAngle(0.5);
 // A grey plastic of reflectance .5 under the sun straight above.

@@ -35,8 +35,10 @@ RayEngine::RayEngine(const parser::Scene& scene, const RenderOptions& options, I
       options_(options),
       intersect_(intersector),
       scene_size_(scene_size),
-      materials_(buildMaterials(scene)),
-      patterns_(scene, options.function_path) {
+      // The materials are decoded while the patterns are, so that function
+      // materials compile into the same program.
+      patterns_(scene, options.function_path,
+                [&](FunctionCompiler& functions) { materials_ = buildMaterials(scene, functions); }) {
   lights_ = buildLightSources(scene, materials_, options_);
   if (options_.max_reflections <= 0 && options_.min_weight <= 0)
     throw parser::SceneError("zero ray weight in Russian roulette (-lr <= 0 needs -lw > 0)");
@@ -120,9 +122,7 @@ RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, con
   // Lambertian of reflectance pi, emitters keep their radiance.
   if (options_.irradiance && !(path.ancestry & ~(bit(RayKind::primary) | bit(RayKind::trans)))) {
     const MaterialParams& params = materials_[static_cast<std::size_t>(material)];
-    const auto* normal = std::get_if<NormalMaterial>(&params);
-    if (std::holds_alternative<GlassMaterial>(params) || (normal && normal->has_transmission))
-      return passThrough(ray, hit, path, sampler, split);
+    if (isTransparent(params)) return passThrough(ray, hit, path, sampler, split);
     if (!std::holds_alternative<EmitterMaterial>(params)) {
       static constexpr auto kPiF = static_cast<float>(kPi);
       static constexpr NormalMaterial kLambertian{{kPiF, kPiF, kPiF}, 0, 0, 0, 0, false, false};
@@ -150,6 +150,8 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, GlassMaterial>) return shadeGlass(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, MirrorMaterial>) return shadeMirror(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, EmitterMaterial>) return shadeEmitter(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, FunctionMaterial>) return shadeFunction(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, BrtdfMaterial>) return shadeBrtdf(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);

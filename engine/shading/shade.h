@@ -142,6 +142,11 @@ class RayEngine {
                      Sampler& sampler, const Split* split) const;
   Result shadeEmitter(const EmitterMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
                       Sampler& sampler, const Split* split) const;
+  // The function materials (function_material.cpp).
+  Result shadeFunction(const FunctionMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                       const Path& path, Sampler& sampler, const Split* split) const;
+  Result shadeBrtdf(const BrtdfMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                    const Path& path, Sampler& sampler, const Split* split) const;
 
   // rayorigin(): the child's path; false when -lr/-lw (or roulette) stop it.
   // May scale `coef` (roulette survivors).
@@ -174,6 +179,12 @@ class RayEngine {
   // adaptively (-dt, -dc); `normal` faces the arriving ray.
   void direct(const Vec3& point_world, const Vec3& normal_world, const Path& path, Accum& accum,
               Sampler& sampler, SourceCoefficient coefficient) const;
+  // A material's direct light at `hit` (`normal` facing the arriving ray),
+  // added to `acc` when the split wants it. At a first hit the shadow-test
+  // threshold (-dt) sees the direct light only, so that the direct
+  // component does not depend on the others.
+  void directAt(const SurfaceHit& hit, const Vec3& normal_world, const Path& path, Sampler& sampler,
+                const Split* split, Accum& acc, SourceCoefficient coefficient) const;
 
   const parser::Scene& scene_;
   RenderOptions options_;

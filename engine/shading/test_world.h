@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <utility>
@@ -47,6 +49,30 @@ struct World {
   RayEngine engine(const RenderOptions& options = {}) const {
     return RayEngine(scene, options, Intersector{this, &World::hit}, 10.0);
   }
+};
+
+// A folder of function files for one test, searched before the toolchain's
+// library (where rayinit.cal is).
+class FunctionFiles {
+ public:
+  FunctionFiles() {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("capict_pattern_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  ~FunctionFiles() { std::filesystem::remove_all(dir_); }
+  FunctionFiles(const FunctionFiles&) = delete;
+  FunctionFiles& operator=(const FunctionFiles&) = delete;
+  void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
+  RenderOptions options() const {
+    RenderOptions o;
+    o.function_path = dir_.string() + ":" + CAPICT_SOURCE_DIR "/lib";
+    return o;
+  }
+
+ private:
+  std::filesystem::path dir_;
 };
 
 inline Ray ray(Vec3 origin, Vec3 dir) {
