@@ -92,6 +92,40 @@ TEST_F(Capict, EverySpacingOneEqualsTpict) {
   EXPECT_TRUE(bytes(t) == bytes(c));
 }
 
+// Patterns, a texture and mixtures of materials (whose sides fill splits of
+// their own at a first hit) keep the guarantee.
+TEST_F(Capict, EverySpacingOneEqualsTpictWithPatterns) {
+  write("patterned.rad", R"(void colorfunc checker 4 c c c p.cal
+0
+0
+checker plastic floor 0 0 5 .9 .8 .7 .03 .05
+void texfunc wavy 4 dx 0 0 p.cal
+0
+0
+wavy metal steel 0 0 5 .8 .8 .9 .9 .06
+void plastic wall 0 0 5 .6 .6 .6 0 0
+void mirror chrome 0 0 3 .9 .9 .9
+void glass pane 0 0 3 .9 .9 .9
+void mixfunc mix 4 steel chrome m p.cal
+0
+0
+void mixfunc mix2 4 pane wall m p.cal
+0
+0
+void light panel 0 0 3 20 20 20
+!genbox wall room 4 4 3 -i
+floor polygon carpet 0 0 12 0 0 .01  4 0 .01  4 4 .01  0 4 .01
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+mix sphere ball 0 0 4 1.3 2 .6 .5
+mix2 sphere ball2 0 0 4 2.7 2.4 .5 .4
+)");
+  write("p.cal", "c = if(sin(PI*Px*3)*sin(PI*Py*3), .9, .2);\ndx = .2*sin(Pz*30);\nm = .5 + .5*sin(Pz*12);\n");
+  const rad::Picture t = render("tpict", "-ab 1 -aa 0 -ad 64", "patterned.rad");
+  const rad::Picture c = render("capict", "-ab 1 -aa 0 -ad 64 -ps 1 -psa 1 -pss 1 -psg 1 -psr 1", "patterned.rad");
+  ASSERT_EQ(t.pixels.size(), c.pixels.size());
+  EXPECT_TRUE(bytes(t) == bytes(c));
+}
+
 TEST_F(Capict, NoBreakableMaterialEqualsApict) {
   const rad::Picture a = render("apict", "-ps 6 -pt .1", "lights.rad");
   const rad::Picture c = render("capict", "-ps 6 -pt .1", "lights.rad");
@@ -105,8 +139,8 @@ TEST_F(Capict, NoBreakableMaterialEqualsApict) {
 // A fine checker under perfectly smooth light (-av alone): capict
 // interpolates the light, not the patterned radiance, so with -psa 16 the
 // checker stays as sharp as tpict's (the light is the same everywhere, so
-// the pictures agree to float rounding), where interpolating the radiance
-// would smear every square across 16 pixels.
+// the pictures agree to the RGBE rounding of the same values, under 1%),
+// where interpolating the radiance would smear every square across 16 pixels.
 TEST_F(Capict, FineTextureStaysSharpUnderALargeAmbientSpacing) {
   write("checker.rad", R"(void colorfunc checker 4 c c c c.cal
 0
@@ -128,7 +162,7 @@ floor polygon carpet 0 0 12 0 0 .01  4 0 .01  4 4 .01  0 4 .01
     worst = std::max(worst, std::abs(a - b) / std::max(a, 1e-6));
   }
   EXPECT_GT(hi / lo, 8.0) << "the checker is not in the picture";
-  EXPECT_LT(worst, 1e-3);
+  EXPECT_LT(worst, 0.01);
 }
 
 TEST_F(Capict, BuffersSumToTheComposite) {
