@@ -11,7 +11,8 @@ target_link_libraries(rad PUBLIC PNG::PNG OpenEXR::OpenEXR Eigen3::Eigen)
 
 add_executable(rad_test ${RAD_TESTS})
 target_link_libraries(rad_test PRIVATE rad GTest::gtest_main)
-target_compile_definitions(rad_test PRIVATE CAPICT_SHARED_DIR="${CAPICT_SHARED_DIR}")
+target_compile_definitions(rad_test PRIVATE CAPICT_SHARED_DIR="${CAPICT_SHARED_DIR}"
+                          CAPICT_RAD_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
 gtest_discover_tests(rad_test DISCOVERY_TIMEOUT 60)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/programs/CMakeLists.txt)

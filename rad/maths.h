@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace rad {
@@ -21,6 +22,15 @@ inline constexpr double kTiny = 1e-6;
 // Radiance's FHUGE: the distance of "hit nothing", and a bound beyond which
 // stored values are corrupt.
 inline constexpr double kHuge = 1e10;
+
+// What (int)x gives on the x86-64 machines Radiance runs on: truncation
+// towards zero, and INT_MIN for NaN and for values beyond the int range. C
+// leaves those undefined; Radiance's results far outside a data grid or a
+// text's lines depend on them, and this keeps our conversions defined.
+inline int truncateLikeX86(double x) {
+  if (!(x > -2147483649.0 && x < 2147483648.0)) return std::numeric_limits<int>::min();
+  return static_cast<int>(x);
+}
 
 // Two unit vectors perpendicular to unit `n` and to each other (u, v, n right-handed).
 inline void orthonormalBasis(const Vec3& n, Vec3& u, Vec3& v) {
