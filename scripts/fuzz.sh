@@ -11,7 +11,7 @@ if ! command -v clang++ >/dev/null 2>&1; then
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCAPICT_FUZZ=ON -DCAPICT_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz scene_parser_fuzz cal_fuzz
+cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz data_file_fuzz font_fuzz scene_parser_fuzz cal_fuzz
 corpus=build-fuzz/corpus/picture
 mkdir -p "$corpus"
 if [ -d ../shared/radiance-test/encodings ]; then
@@ -20,6 +20,22 @@ fi
 printf '#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 2\n\x80\x80\x80\x81\x80\x80\x80\x81\x01\x01\x01\x02' > "$corpus/tiny.hdr"
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/rad/fuzz/picture_reader_fuzz -max_total_time="$seconds" \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
+
+# The data file reader, seeded with our reference data files and small ones.
+corpus=build-fuzz/corpus/data
+mkdir -p "$corpus"
+cp -f rad/testdata/radiance/*.dat "$corpus/"
+printf '2\n3 1 3\n0 0 2  -1 4\n1 2 3 4 5 6 # c\n' > "$corpus/tiny.dat"
+ASAN_OPTIONS=detect_leaks=1 build-fuzz/rad/fuzz/data_file_fuzz -max_total_time="$seconds" -max_len=4096 \
+  -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
+
+# The font reader and text layout, seeded with our test font.
+corpus=build-fuzz/corpus/font
+mkdir -p "$corpus"
+cp -f rad/testdata/radiance/tiny.fnt "$corpus/"
+printf '# f\n32 0\n65 4 10 10 200 10 200 200 10 200\n' > "$corpus/box.fnt"
+ASAN_OPTIONS=detect_leaks=1 build-fuzz/rad/fuzz/font_fuzz -max_total_time="$seconds" -max_len=4096 \
+  -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
 
 # The scene parser (shell commands and file reads refused inside the fuzzer),
 # seeded with the shared scenes when present and our own test scenes.
