@@ -29,6 +29,8 @@ namespace cal {
 // argument: its name without a final ".cal" (any case); "" for "." (no file).
 std::string contextForFile(std::string_view file_argument);
 
+inline constexpr int kOwnArity = -1;
+
 class ProgramBuilder {
  public:
   ProgramBuilder();
@@ -50,6 +52,9 @@ class ProgramBuilder {
   ExpressionId addExpression(std::string text, std::string context, std::string where);
   // A function a primitive names (colorpict's red/green/blue function, a data
   // type's func), looked up in `context`, which must take `arity` arguments.
+  // Arity kOwnArity takes a definition's own count (Radiance's colordata asks
+  // fundefined() whether its green and blue functions take one or three);
+  // Program::callee(ref).arity tells it afterwards.
   FunctionRef addFunctionReference(std::string name, std::string context, int arity,
                                    std::string where);
 

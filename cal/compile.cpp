@@ -649,7 +649,8 @@ class Linker {
       if (const std::optional<int32_t> d = findDefinition(r.name, context)) {
         const Program::Definition& def = p_.defs_[*d];
         if (!def.is_function) fail("'" + r.name + "' is a variable, not a function");
-        if (def.params != r.arity) wrong(plural(def.params, "argument"));
+        if (r.arity == kOwnArity) out.callee.arity = def.params;
+        else if (def.params != r.arity) wrong(plural(def.params, "argument"));
         if (std::any_of(def.function_params.begin(), def.function_params.end(), [](int32_t a) { return a >= 0; })) {
           fail("'" + r.name + "' takes a function as an argument");
         }
@@ -658,11 +659,14 @@ class Linker {
         roots_.push_back({*d, r.where});
       } else if (const std::optional<int32_t> h = findHost(host_function_index_, r.name, context)) {
         const int arity = p_.host_functions_[*h].arity;
-        if (arity >= 0 && arity != r.arity) wrong(plural(arity, "argument"));
+        if (r.arity == kOwnArity) out.callee.arity = arity;
+        else if (arity >= 0 && arity != r.arity) wrong(plural(arity, "argument"));
         out.callee.kind = Program::Callee::Kind::host;
         out.callee.index = *h;
       } else if (const Builtin* b = findBuiltin(r.name)) {
-        if (r.arity < b->min_args || (b->max_args >= 0 && r.arity > b->max_args)) {
+        const int want = r.arity != kOwnArity ? r.arity : b->max_args < 0 ? b->min_args : b->max_args;
+        out.callee.arity = want;
+        if (want < b->min_args || (b->max_args >= 0 && want > b->max_args)) {
           wrong(b->max_args < 0 ? "at least " + plural(b->min_args, "argument") : plural(b->min_args, "argument"));
         }
         out.callee.kind = Program::Callee::Kind::builtin;

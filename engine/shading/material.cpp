@@ -17,7 +17,9 @@ constexpr std::array kSupported{
     Type::polygon, Type::cone,    Type::sphere, Type::ring,     Type::cylinder, Type::cup,   Type::bubble,
     Type::tube,    Type::instance, Type::mesh,  Type::alias,    Type::plastic,  Type::metal, Type::glass,
     Type::trans,   Type::glow,    Type::source, Type::light,    Type::illum,    Type::spotlight, Type::mirror,
-    Type::brightfunc, Type::colorfunc, Type::texfunc, Type::mixfunc,
+    Type::brightfunc, Type::colorfunc, Type::texfunc, Type::mixfunc, Type::brightdata, Type::colordata,
+    Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
+    Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata,
 };
 
 rad::Color colorOf(const parser::Object& o) {

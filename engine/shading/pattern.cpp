@@ -12,7 +12,13 @@
 #include "cal/error.h"
 #include "parser/error.h"
 #include "rad/error.h"
+#include "rad/data_file.h"
+#include "rad/font.h"
+#include "rad/picture.h"
+#include "rad/picture_data.h"
 #include "rad/raypath.h"
+#include "rad/spectrum.h"
+#include "rad/text_layout.h"
 
 namespace engine {
 namespace {
@@ -28,6 +34,13 @@ enum Channel : int {
 constexpr std::array<const char*, kChannelCount> kChannelNames{
     "Dx", "Dy", "Dz", "Nx", "Ny", "Nz", "Px", "Py", "Pz", "T",  "Rdot", "S",  "Tx", "Ty",
     "Tz", "Ix", "Iy", "Iz", "Jx", "Jy", "Jz", "Kx", "Ky", "Kz", "Ts",   "Lu", "Lv"};
+
+// The visible band Radiance samples spectra over (WLPART[3], WLPART[0]) and
+// its number of samples for a spectral function (MAXCSAMP), at least a
+// twelfth of the band wide (a quarter of a third, with three components).
+constexpr double kShortestWavelength = 380, kLongestWavelength = 780;
+constexpr int kSpectralSamples = 24;
+constexpr double kMinSpectralStep = 0.25 / 3 * (kLongestWavelength - kShortestWavelength);
 
 // Evaluation depth for patterns: well inside a render thread's stack.
 constexpr int kPatternMaxDepth = 2000;
@@ -89,11 +102,36 @@ std::string readWhole(const std::string& path) {
 
 }  // namespace
 
-// One pattern, texture or mixture, ready to evaluate.
+// One pattern, texture or mixture, ready to evaluate: where its values come
+// from (expressions, a data set or picture looked up at coordinates the
+// expressions give, a text's glyphs, a constant) and what they do.
 struct Patterns::Step {
   enum class Kind : std::uint8_t { brightness, color, texture, pattern_mixture, material_mixture };
+  enum class Source : std::uint8_t { function, data, picture, text, constant, spectral_function, spectral_data };
   Kind kind = Kind::brightness;
-  std::array<cal::ExpressionId, 3> expressions{};
+  Source source = Source::function;
+  // function: the values; data, picture: the coordinates (a picture's u, v).
+  std::array<cal::ExpressionId, rad::kMaxDataDimensions> expressions{};
+  std::int8_t expression_count = 0;
+  std::int8_t value_count = 1;  // 1 (brightness, mixture coefficient) or 3
+  // data: one set per value (the same set may repeat); picture: one set of
+  // three channels.
+  std::array<const rad::DataSet*, 3> data{};
+  // Applied to what data and pictures give (none: the values themselves);
+  // per value, whether it takes one argument (that value's channel, or the
+  // first) or all three.
+  std::array<cal::FunctionRef, 3> functions{};
+  std::array<bool, 3> takes_all{};
+  std::array<bool, 3> own_arity{};       // the function's own count decides (else it is fixed)
+  std::array<std::int8_t, 3> function_arg{};  // the string argument naming it
+  std::int8_t function_count = 0;
+  bool one_takes_own_channel = false;    // one argument: its own channel (colordata), else the first
+  // text: the layout, and the values inside and outside the glyphs.
+  const rad::TextLayout* text = nullptr;
+  rad::Color foreground, background;
+  // constant: the colour (spectrum, specfile); spectral_function: the band.
+  rad::Color constant{1.f, 1.f, 1.f};
+  double band_low = 0, band_high = 0;
   FunctionTransform transform;
   std::span<const double> args;
   std::int32_t object = -1;
@@ -106,18 +144,22 @@ namespace {
 // Collects everything the scene's functions need, then compiles it once.
 class Builder {
  public:
-  Builder(const parser::Scene& scene, const std::string& function_path)
-      : scene_(scene), function_path_(function_path) {}
+  Builder(const parser::Scene& scene, const std::string& function_path, Patterns::Storage& storage)
+      : scene_(scene), function_path_(function_path), storage_(storage) {}
 
   void loadLibrary() {
+    if (library_loaded_) return;
+    library_loaded_ = true;
     const auto found = rad::findOnRaypath("rayinit.cal", function_path_);
     if (!found) throw rad::IoError("cannot find function file \"rayinit.cal\" (searched " + function_path_ + ")");
     cal_.addSource({*found, readWhole(*found), ""});
-    for (const char* name : kChannelNames) hosts_.push_back(cal_.addHostVariable(name));
+    for (const char* name : kChannelNames) cal_.addHostVariable(name);
   }
+  bool libraryLoaded() const { return library_loaded_; }
 
   // The context of an object's function file (string argument `file_arg`).
   std::string loadFunctionFile(const parser::Object& o, std::size_t file_arg) {
+    loadLibrary();
     const std::string_view file = o.strings[file_arg];
     if (file == ".") return "";
     const std::string context = cal::contextForFile(file);
@@ -129,12 +171,13 @@ class Builder {
     return context;
   }
 
-  // The transform after the function file (string arguments from `file_arg` + 1).
-  FunctionTransform transformOf(const parser::Object& o, std::size_t file_arg) {
+  // The transform in the string arguments from `first` on (Radiance's
+  // getfunc() takes the first word that starts one).
+  FunctionTransform transformOf(const parser::Object& o, std::size_t first) {
     FunctionTransform xf;
-    std::size_t i = file_arg + 1;
+    std::size_t i = first;
     while (i < o.strings.size() && !isTransformOption(o.strings[i])) ++i;
-    if (i == o.strings.size()) return xf;
+    if (i >= o.strings.size()) return xf;
     std::vector<std::string> words(o.strings.begin() + static_cast<std::ptrdiff_t>(i), o.strings.end());
     const std::size_t used = parser::parseTransform(words, 0, xf.forward);
     if (used != words.size()) fail(scene_, o, "bad transform");
@@ -147,6 +190,45 @@ class Builder {
   cal::ExpressionId expression(const parser::Object& o, std::size_t arg, const std::string& context) {
     return cal_.addExpression(std::string(o.strings[arg]), context, describe(scene_, o));
   }
+  cal::FunctionRef function(const parser::Object& o, std::size_t arg, const std::string& context, int arity) {
+    return cal_.addFunctionReference(std::string(o.strings[arg]), context, arity, describe(scene_, o));
+  }
+
+  // A file the primitive names, found along the function path.
+  std::string find(const parser::Object& o, std::string_view name, const char* what) {
+    const auto found = rad::findOnRaypath(name, function_path_);
+    if (!found) fail(scene_, o, std::string("cannot find ") + what + " \"" + std::string(name) + "\"");
+    return *found;
+  }
+  // Data files, pictures and fonts are read once however many primitives
+  // use them; their errors name the primitive.
+  const rad::DataSet* dataFile(const parser::Object& o, std::string_view name) {
+    const std::string path = find(o, name, "data file");
+    auto& slot = data_files_[path];
+    if (!slot) slot = load(o, [&] { return rad::readDataFilePath(path); });
+    return slot;
+  }
+  const rad::DataSet* picture(const parser::Object& o, std::string_view name) {
+    const std::string path = find(o, name, "picture file");
+    auto& slot = pictures_[path];
+    if (!slot) slot = load(o, [&] { return rad::pictureData(rad::readPictureFile(path), path); });
+    return slot;
+  }
+  std::shared_ptr<const rad::Font> font(const parser::Object& o, std::string_view name) {
+    const std::string path = find(o, name, "font file");
+    auto& slot = fonts_[path];
+    if (!slot) {
+      try {
+        slot = std::make_shared<const rad::Font>(rad::readFontPath(path));
+      } catch (const rad::Error& e) {
+        fail(scene_, o, e.what());
+      }
+    }
+    return slot;
+  }
+  std::string textFile(const parser::Object& o, std::string_view name) {
+    return readWhole(find(o, name, "text file"));
+  }
 
   cal::Program build() && {
     try {
@@ -157,17 +239,39 @@ class Builder {
   }
 
  private:
+  template <class Read>
+  const rad::DataSet* load(const parser::Object& o, Read read) {
+    try {
+      storage_.data.push_back(std::make_unique<const rad::DataSet>(read()));
+    } catch (const rad::Error& e) {
+      fail(scene_, o, e.what());
+    }
+    return storage_.data.back().get();
+  }
+
   const parser::Scene& scene_;
   const std::string& function_path_;
+  Patterns::Storage& storage_;
   cal::ProgramBuilder cal_;
-  std::vector<cal::HostId> hosts_;
+  bool library_loaded_ = false;
   std::unordered_map<std::string, bool> loaded_;
+  std::unordered_map<std::string, const rad::DataSet*> data_files_, pictures_;
+  std::unordered_map<std::string, std::shared_ptr<const rad::Font>> fonts_;
 };
 
 }  // namespace
 
 bool Patterns::handles(Type t) {
-  return t == Type::brightfunc || t == Type::colorfunc || t == Type::texfunc || t == Type::mixfunc;
+  switch (t) {
+    case Type::brightfunc: case Type::colorfunc: case Type::texfunc: case Type::mixfunc:
+    case Type::brightdata: case Type::colordata: case Type::texdata: case Type::mixdata:
+    case Type::colorpict: case Type::mixpict:
+    case Type::brighttext: case Type::colortext: case Type::mixtext:
+    case Type::spectrum: case Type::specfile: case Type::specfunc: case Type::specdata:
+      return true;
+    default:
+      return false;
+  }
 }
 
 Patterns::~Patterns() = default;
@@ -183,8 +287,8 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
   const auto at = [&](std::int32_t i) -> const parser::Object& { return objects[static_cast<std::size_t>(i)]; };
   const auto flags = [&](std::int32_t i) { return parser::typeInfo(at(i).type).flags; };
 
-  Builder builder(scene, function_path);
-  bool library_loaded = false;
+  storage_ = std::make_unique<Storage>();
+  Builder builder(scene, function_path, *storage_);
   std::vector<std::int32_t> step_of(objects.size(), -1);
   std::vector<char> walked(objects.size(), 0);
   std::vector<char> reaches(objects.size(), 0);  // 1: no, 2: yes (mixture sides reach a material)
@@ -209,10 +313,10 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
       const parser::Object& o = at(m);
       if (o.type == Type::alias && !o.strings.empty()) return o.material != parser::kVoid;
       if (flags(m) & parser::kMaterial) return true;
-      if (o.type == Type::mixfunc) {
+      if (flags(m) & parser::kMixture) {
         char& r = reaches[static_cast<std::size_t>(m)];
         if (!r) {
-          if (o.strings.size() < 4) fail(scene, o, "bad # arguments");
+          if (o.strings.size() < 2) fail(scene, o, "bad # arguments");
           r = (reachesMaterial(side(m, 0)) || reachesMaterial(side(m, 1))) ? 2 : 1;
         }
         if (r == 2) return true;
@@ -229,7 +333,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         for (; m != parser::kVoid; m = at(m).modifier) {
           const parser::Object& o = at(m);
           if (o.type == Type::alias) continue;  // a pass-through alias: shading it is shading its target
-          if ((flags(m) & parser::kMaterial) || (o.type == Type::mixfunc && reachesMaterial(m)))
+          if ((flags(m) & parser::kMaterial) || ((flags(m) & parser::kMixture) && reachesMaterial(m)))
             fail(scene, at(surface), "conflicting material \"" + std::string(o.name) + "\"");
           out.push_back(stepFor(m));
         }
@@ -240,33 +344,186 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
     chain_.insert(chain_.end(), list.begin(), list.end());
   };
 
+  // A primitive's arguments as Radiance's p_*.c, t_*.c, mx_*.c and text.c
+  // read them (string argument positions in their comments).
+  const auto decodeStep = [&](const parser::Object& o, bool material_mixture) -> Step {
+    Step s;
+    s.args = o.reals;
+    const auto need = [&](std::size_t strings, std::size_t reals = 0) {
+      if (o.strings.size() < strings || o.reals.size() < reals) fail(scene, o, "bad # arguments");
+    };
+    const Step::Kind mix = material_mixture ? Step::Kind::material_mixture : Step::Kind::pattern_mixture;
+    std::string context;
+    const auto functionFile = [&](std::size_t k) { context = builder.loadFunctionFile(o, k); };
+    const auto expressions = [&](std::size_t first, std::size_t count) {
+      for (std::size_t k = 0; k < count; ++k) s.expressions[k] = builder.expression(o, first + k, context);
+      s.expression_count = static_cast<std::int8_t>(count);
+      s.transform = builder.transformOf(o, first + count);
+    };
+    const auto function = [&](std::size_t arg, int arity) {
+      const auto k = static_cast<std::size_t>(s.function_count++);
+      s.functions[k] = builder.function(o, arg, context, arity);
+      s.own_arity[k] = arity == cal::kOwnArity;
+      s.function_arg[k] = static_cast<std::int8_t>(arg);
+    };
+    const auto dataSets = [&](std::size_t first, std::size_t count) {
+      for (std::size_t k = 0; k < count; ++k) {
+        s.data[k] = k > 0 && o.strings[first + k] == o.strings[first] ? s.data[0]
+                                                                     : builder.dataFile(o, o.strings[first + k]);
+        if (s.data[k]->dimensions() != s.data[0]->dimensions()) fail(scene, o, "dimension error");
+      }
+      return static_cast<std::size_t>(s.data[0]->dimensions());
+    };
+    switch (o.type) {
+      case Type::brightfunc:  // value file xf
+        need(2), functionFile(1), expressions(0, 1);
+        s.transform = builder.transformOf(o, 2);
+        break;
+      case Type::colorfunc:  // red green blue file xf
+      case Type::texfunc:    // dx dy dz file xf
+        need(4), functionFile(3), expressions(0, 3);
+        s.transform = builder.transformOf(o, 4);
+        s.kind = o.type == Type::texfunc ? Step::Kind::texture : Step::Kind::color;
+        s.value_count = 3;
+        break;
+      case Type::mixfunc:  // fore back coefficient file xf
+        need(4), functionFile(3), expressions(2, 1);
+        s.transform = builder.transformOf(o, 4);
+        s.kind = mix;
+        break;
+      case Type::brightdata: {  // func data file x1..xn xf
+        need(4);
+        s.source = Step::Source::data;
+        const std::size_t n = dataSets(1, 1);
+        need(3 + n), functionFile(2), expressions(3, n), function(0, 1);
+        break;
+      }
+      case Type::colordata:  // rfunc gfunc bfunc rdata gdata bdata file x1..xn xf
+      case Type::texdata: {  // xfunc yfunc zfunc xdata ydata zdata file x1..xn xf
+        need(8);
+        s.source = Step::Source::data;
+        const std::size_t n = dataSets(3, 3);
+        need(7 + n), functionFile(6), expressions(7, n);
+        for (std::size_t k = 0; k < 3; ++k) function(k, cal::kOwnArity);
+        s.kind = o.type == Type::texdata ? Step::Kind::texture : Step::Kind::color;
+        s.value_count = 3;
+        s.one_takes_own_channel = o.type == Type::colordata;
+        break;
+      }
+      case Type::mixdata: {  // fore back func data file x1..xn xf
+        need(6);
+        s.source = Step::Source::data;
+        const std::size_t n = dataSets(3, 1);
+        need(5 + n), functionFile(4), expressions(5, n), function(2, 1);
+        s.kind = mix;
+        break;
+      }
+      case Type::colorpict:  // rfunc gfunc bfunc picture file u v xf
+        need(7);
+        s.source = Step::Source::picture;
+        s.data[0] = builder.picture(o, o.strings[3]);
+        functionFile(4), expressions(5, 2);
+        for (std::size_t k = 0; k < 3; ++k) function(k, cal::kOwnArity);
+        s.kind = Step::Kind::color;
+        s.value_count = 3;
+        s.one_takes_own_channel = true;
+        break;
+      case Type::mixpict:  // fore back func picture file u v xf
+        need(7);
+        s.source = Step::Source::picture;
+        s.data[0] = builder.picture(o, o.strings[3]);
+        functionFile(4), expressions(5, 2), function(2, cal::kOwnArity);
+        s.kind = mix;
+        break;
+      case Type::brighttext:  // font textfile | font . words..; A R D fg bg [spacing]
+      case Type::colortext:   // ... A R D fg(rgb) bg(rgb) [spacing]
+      case Type::mixtext: {   // fore back font textfile | fore back font . words..; A R D [spacing]
+        const bool mixes = o.type == Type::mixtext;
+        const std::size_t font_arg = mixes ? 2 : 0, text_arg = font_arg + 1;
+        const std::size_t spacing = mixes ? 9 : o.type == Type::brighttext ? 11 : 15;
+        need(text_arg + 1, spacing);
+        std::vector<std::string> lines;
+        if (o.strings.size() > text_arg + 1) {
+          const std::vector<std::string> words(o.strings.begin() + static_cast<std::ptrdiff_t>(text_arg + 1),
+                                               o.strings.end());
+          lines = rad::textLinesFromWords(words);
+        } else {
+          lines = rad::textLinesFromFile(builder.textFile(o, o.strings[text_arg]));
+        }
+        rad::TextPlacement place;
+        const auto& r = o.reals;
+        place.anchor = Vec3(r[0], r[1], r[2]), place.right = Vec3(r[3], r[4], r[5]), place.down = Vec3(r[6], r[7], r[8]);
+        if (r.size() > spacing) place.spacing = r[spacing];
+        try {
+          storage_->texts.push_back(
+              std::make_unique<const rad::TextLayout>(builder.font(o, o.strings[font_arg]), std::move(lines), place));
+        } catch (const rad::Error& e) {
+          fail(scene, o, e.what());
+        }
+        s.source = Step::Source::text;
+        s.text = storage_->texts.back().get();
+        const auto f = [](double v) { return static_cast<float>(v); };
+        if (mixes) {
+          s.kind = mix;
+          s.foreground = {1.f, 1.f, 1.f}, s.background = {0.f, 0.f, 0.f};
+        } else if (o.type == Type::brighttext) {
+          s.foreground = {f(r[9]), f(r[9]), f(r[9])}, s.background = {f(r[10]), f(r[10]), f(r[10])};
+        } else {
+          s.kind = Step::Kind::color;
+          s.value_count = 3;
+          s.foreground = {f(r[9]), f(r[10]), f(r[11])}, s.background = {f(r[12]), f(r[13]), f(r[14])};
+        }
+        break;
+      }
+      case Type::spectrum:  // 0 strings; nmA nmB s1 s2 s3 ...
+        s.source = Step::Source::constant;
+        s.kind = Step::Kind::color;
+        try {
+          s.constant = rad::spectrumPrimitiveRgb(o.reals);
+        } catch (const rad::Error& e) {
+          fail(scene, o, e.what());
+        }
+        break;
+      case Type::specfile:  // datafile
+        if (o.strings.size() != 1) fail(scene, o, "bad # arguments");
+        s.source = Step::Source::constant;
+        s.kind = Step::Kind::color;
+        try {
+          s.constant = rad::specfileRgb(*builder.dataFile(o, o.strings[0]));
+        } catch (const rad::Error& e) {
+          fail(scene, o, e.what());
+        }
+        break;
+      case Type::specfunc:  // sfunc file xf; nmA nmB ...
+        need(2, 2), functionFile(1), function(0, 1);
+        s.transform = builder.transformOf(o, 2);
+        s.source = Step::Source::spectral_function;
+        s.kind = Step::Kind::color;
+        s.band_low = std::max(std::min(o.reals[0], o.reals[1]), kShortestWavelength);
+        s.band_high = std::min(std::max(o.reals[0], o.reals[1]), kLongestWavelength);
+        break;
+      case Type::specdata: {  // func data file x1..xn-1 xf
+        need(4);
+        s.source = Step::Source::spectral_data;
+        const std::size_t n = dataSets(1, 1);
+        if (n < 2) fail(scene, o, "need at least 2-dimensional data");
+        need(2 + n), functionFile(2), expressions(3, n - 1), function(0, 2);
+        s.kind = Step::Kind::color;
+        break;
+      }
+      default:
+        fail(scene, o, "type not supported yet");
+    }
+    return s;
+  };
+
   stepFor = [&](std::int32_t m) -> std::int32_t {
     if (step_of[static_cast<std::size_t>(m)] >= 0) return step_of[static_cast<std::size_t>(m)];
     const parser::Object& o = at(m);
     if (!handles(o.type)) fail(scene, o, "type not supported yet");
-    if (!library_loaded) builder.loadLibrary(), library_loaded = true;
-    Step s;
+    const bool mixture = flags(m) & parser::kMixture;
+    Step s = decodeStep(o, mixture && reachesMaterial(m));
     s.object = m;
-    s.args = o.reals;
-    std::size_t file_arg = 0;
-    switch (o.type) {
-      case Type::brightfunc: file_arg = 1, s.kind = Step::Kind::brightness; break;
-      case Type::colorfunc: file_arg = 3, s.kind = Step::Kind::color; break;
-      case Type::texfunc: file_arg = 3, s.kind = Step::Kind::texture; break;
-      default: file_arg = 3, s.kind = reachesMaterial(m) ? Step::Kind::material_mixture : Step::Kind::pattern_mixture;
-    }
-    if (o.strings.size() <= file_arg) fail(scene, o, "bad # arguments");
-    const std::string context = builder.loadFunctionFile(o, file_arg);
-    s.transform = builder.transformOf(o, file_arg);
-    switch (s.kind) {
-      case Step::Kind::brightness: s.expressions[0] = builder.expression(o, 0, context); break;
-      case Step::Kind::color:
-      case Step::Kind::texture:
-        for (std::size_t k = 0; k < 3; ++k) s.expressions[k] = builder.expression(o, k, context);
-        break;
-      case Step::Kind::pattern_mixture:
-      case Step::Kind::material_mixture: s.expressions[0] = builder.expression(o, 2, context); break;
-    }
     const auto index = static_cast<std::int32_t>(steps_.size());
     steps_.push_back(s);
     step_of[static_cast<std::size_t>(m)] = index;
@@ -304,7 +561,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         collect(o.modifier, start, after);
         break;
       }
-      if (o.type == Type::mixfunc && reachesMaterial(m)) {
+      if ((flags(m) & parser::kMixture) && reachesMaterial(m)) {
         if (o.modifier != parser::kVoid) fail(scene, o, "inappropriate modifier");
         e.material = m;
         const std::int32_t step = stepFor(m);
@@ -332,7 +589,19 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
   }
   for (std::int32_t i = 0; i < n; ++i)
     if (!walked[static_cast<std::size_t>(i)]) entries_[static_cast<std::size_t>(i)].material = at(i).material;
-  if (library_loaded) program_ = std::make_unique<cal::Program>(std::move(builder).build());
+  if (builder.libraryLoaded()) program_ = std::make_unique<cal::Program>(std::move(builder).build());
+  // Which functions take one argument, which three, is known once linked.
+  for (Step& s : steps_)
+    for (int k = 0; k < s.function_count; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const int arity = program_->callee(s.functions[kk]).arity;
+      if (!s.own_arity[kk]) continue;
+      const parser::Object& o = objects[static_cast<std::size_t>(s.object)];
+      if (arity != 1 && arity != 3)
+        fail(scene, o, "function '" + std::string(o.strings[static_cast<std::size_t>(s.function_arg[kk])]) +
+                           "' must take 1 or 3 arguments");
+      s.takes_all[kk] = arity == 3;
+    }
 }
 
 const Patterns::Mixture* Patterns::mixture(std::int32_t material) const {
@@ -391,36 +660,109 @@ void Patterns::apply(std::int32_t first, std::int32_t count, const PatternHit& a
     applyStep(steps_[static_cast<std::size_t>(chain_[static_cast<std::size_t>(first + k)])], at, state);
 }
 
-void Patterns::applyStep(const Step& s, const PatternHit& at, PatternState& state) const {
+bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>& v) const {
+  switch (s.source) {
+    case Step::Source::constant:
+      for (std::size_t k = 0; k < 3; ++k) v[k] = s.constant[static_cast<int>(k)];
+      return true;
+    case Step::Source::text: {
+      // Text is laid out in the scene's own coordinates.
+      const bool inside = s.text->inText(at.hit->point_world);
+      for (std::size_t k = 0; k < 3; ++k)
+        v[k] = inside ? s.foreground[static_cast<int>(k)] : s.background[static_cast<int>(k)];
+      return true;
+    }
+    default:
+      break;
+  }
   cal::Context& context = threadContext(*program_, id_);
   std::array<double, kChannelCount> c{};
   channels(at, s.transform, c);
   context.setArguments(s.args);
   context.setHosts(c);
-  // A value that is not a number is Radiance's "compute error": the
-  // pattern is then left out.
-  switch (s.kind) {
-    case Step::Kind::brightness: {
-      const double v = cal::evaluate(*program_, context, s.expressions[0]);
-      if (!std::isfinite(v)) return;
-      for (int i = 0; i < 3; ++i) state.color[i] = static_cast<float>(state.color[i] * v);
-      return;
-    }
-    case Step::Kind::color: {
-      std::array<double, 3> v{};
-      for (std::size_t i = 0; i < 3; ++i) {
-        v[i] = cal::evaluate(*program_, context, s.expressions[i]);
-        if (!std::isfinite(v[i])) return;
+  std::array<double, rad::kMaxDataDimensions> coords{};
+  for (int k = 0; k < s.expression_count; ++k) {
+    coords[static_cast<std::size_t>(k)] =
+        cal::evaluate(*program_, context, s.expressions[static_cast<std::size_t>(k)]);
+    if (!std::isfinite(coords[static_cast<std::size_t>(k)])) return false;
+  }
+  std::array<double, 3> raw{};
+  switch (s.source) {
+    case Step::Source::function:
+      for (int k = 0; k < s.value_count; ++k) v[static_cast<std::size_t>(k)] = coords[static_cast<std::size_t>(k)];
+      return true;
+    case Step::Source::data: {
+      const std::span<const double> at_coords(coords.data(), static_cast<std::size_t>(s.expression_count));
+      for (int k = 0; k < s.value_count; ++k) {
+        const auto kk = static_cast<std::size_t>(k);
+        raw[kk] = kk > 0 && s.data[kk] == s.data[0] ? raw[0] : rad::dataValue(*s.data[kk], at_coords);
       }
+      break;
+    }
+    case Step::Source::picture: {
+      const std::array<double, 2> vu{coords[1], coords[0]};  // the picture's vertical first
+      for (int k = 0; k < 3; ++k) raw[static_cast<std::size_t>(k)] = rad::dataValue(*s.data[0], vu, k);
+      break;
+    }
+    case Step::Source::spectral_function: {
+      if (s.band_low >= s.band_high) return false;  // no visible wavelength
+      const double step = std::max((s.band_high - s.band_low) / kSpectralSamples, kMinSpectralStep);
+      const auto n = static_cast<int>((s.band_high - s.band_low) / step + .1);
+      std::array<float, kSpectralSamples> samples{};
+      for (int i = 0; i < n; ++i) {
+        const double wl = s.band_low + (i + .5) * step;
+        const double value = cal::call(*program_, context, s.functions[0], std::span<const double>(&wl, 1));
+        if (!std::isfinite(value)) return false;
+        samples[static_cast<std::size_t>(i)] = static_cast<float>(value);
+      }
+      const rad::Color rgb = rad::spectrumToRgb(std::span<const float>(samples.data(), static_cast<std::size_t>(n)),
+                                                s.band_low, s.band_high);
+      for (std::size_t k = 0; k < 3; ++k) v[k] = rgb[static_cast<int>(k)];
+      return true;
+    }
+    case Step::Source::spectral_data: {
+      const rad::DataSet spectrum = rad::dataVector(
+          *s.data[0], std::span<const double>(coords.data(), static_cast<std::size_t>(s.expression_count)));
+      const rad::SpectrumSamples samples = rad::sampleSpectrum(spectrum);
+      std::vector<float> values(samples.values.size());
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        const std::array<double, 2> args{samples.values[i], samples.wavelengths[i]};
+        const double value = cal::call(*program_, context, s.functions[0], args);
+        if (!std::isfinite(value)) return false;
+        values[i] = static_cast<float>(value);
+      }
+      const rad::Color rgb = rad::spectrumToRgb(values, samples.first_edge_nm, samples.last_edge_nm);
+      for (std::size_t k = 0; k < 3; ++k) v[k] = rgb[static_cast<int>(k)];
+      return true;
+    }
+    default:
+      return false;
+  }
+  // What data and pictures give goes through the primitive's functions.
+  for (int k = 0; k < s.value_count; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const std::span<const double> args =
+        s.takes_all[kk] ? std::span<const double>(raw) : std::span<const double>(&raw[s.one_takes_own_channel ? kk : 0], 1);
+    v[kk] = cal::call(*program_, context, s.functions[kk], args);
+    if (!std::isfinite(v[kk])) return false;
+  }
+  return true;
+}
+
+void Patterns::applyStep(const Step& s, const PatternHit& at, PatternState& state) const {
+  std::array<double, 3> v{};
+  // A value that is not a number is Radiance's "compute error": the pattern
+  // is then left out.
+  if (s.kind == Step::Kind::material_mixture || !values(s, at, v)) return;
+  switch (s.kind) {
+    case Step::Kind::brightness:
+      for (int i = 0; i < 3; ++i) state.color[i] = static_cast<float>(state.color[i] * v[0]);
+      return;
+    case Step::Kind::color:
       for (int i = 0; i < 3; ++i) state.color[i] = static_cast<float>(state.color[i] * v[static_cast<std::size_t>(i)]);
       return;
-    }
     case Step::Kind::texture: {
-      Vec3 d;
-      for (int i = 0; i < 3; ++i) {
-        d[i] = cal::evaluate(*program_, context, s.expressions[static_cast<std::size_t>(i)]);
-        if (!std::isfinite(d[i])) return;
-      }
+      Vec3 d(v[0], v[1], v[2]);
       if (!s.transform.identity) {
         const auto& f = s.transform.forward.m;
         d = Vec3(d[0] * f[0][0] + d[1] * f[1][0] + d[2] * f[2][0], d[0] * f[0][1] + d[1] * f[1][1] + d[2] * f[2][1],
@@ -430,9 +772,7 @@ void Patterns::applyStep(const Step& s, const PatternHit& at, PatternState& stat
       return;
     }
     case Step::Kind::pattern_mixture: {
-      double coef = cal::evaluate(*program_, context, s.expressions[0]);
-      if (!std::isfinite(coef)) return;
-      coef = std::clamp(coef, 0.0, 1.0);
+      const double coef = std::clamp(v[0], 0.0, 1.0);
       PatternState fore = state, back = state;
       if (coef > kTiny) apply(s.fore_first, s.fore_count, at, fore);
       if (coef < 1.0 - kTiny) apply(s.back_first, s.back_count, at, back);
@@ -441,19 +781,14 @@ void Patterns::applyStep(const Step& s, const PatternHit& at, PatternState& stat
         state.color[i] = static_cast<float>(coef * fore.color[i] + (1.0 - coef) * back.color[i]);
       return;
     }
-    case Step::Kind::material_mixture: return;
+    case Step::Kind::material_mixture:
+      return;
   }
 }
 
 double Patterns::mixtureCoefficient(const Mixture& m, const PatternHit& at) const {
-  const Step& s = steps_[static_cast<std::size_t>(m.step)];
-  cal::Context& context = threadContext(*program_, id_);
-  std::array<double, kChannelCount> c{};
-  channels(at, s.transform, c);
-  context.setArguments(s.args);
-  context.setHosts(c);
-  const double coef = cal::evaluate(*program_, context, s.expressions[0]);
-  return std::isfinite(coef) ? coef : -1.0;
+  std::array<double, 3> v{};
+  return values(steps_[static_cast<std::size_t>(m.step)], at, v) ? v[0] : -1.0;
 }
 
 }  // namespace engine

@@ -23,6 +23,8 @@
 #include "engine/ray.h"
 #include "parser/scene.h"
 #include "parser/xform.h"
+#include "rad/data_file.h"
+#include "rad/text_layout.h"
 #include "rad/color.h"
 
 namespace engine {
@@ -91,16 +93,27 @@ class Patterns {
   const Mixture* mixture(std::int32_t material) const;
   double mixtureCoefficient(const Mixture& m, const PatternHit& at) const;
 
-  // The toolchain-facing list of the types this file renders.
+  // The types this file renders.
   static bool handles(parser::Type t);
+
+  // What the decoded steps point into: data sets (data files, pictures as
+  // data) and text layouts, owned here and shared by the steps that use them.
+  struct Storage {
+    std::vector<std::unique_ptr<const rad::DataSet>> data;
+    std::vector<std::unique_ptr<const rad::TextLayout>> texts;
+  };
 
  private:
   struct Step;
+  // The values a step gives at a hit (one or three); false for Radiance's
+  // "compute error".
+  bool values(const Step& s, const PatternHit& at, std::array<double, 3>& v) const;
   void apply(std::int32_t first, std::int32_t count, const PatternHit& at, PatternState& state) const;
   void applyStep(const Step& s, const PatternHit& at, PatternState& state) const;
 
   const parser::Scene* scene_ = nullptr;
   std::unique_ptr<cal::Program> program_;
+  std::unique_ptr<Storage> storage_;
   std::vector<Entry> entries_;
   std::vector<std::int32_t> chain_;  // step indices referenced by entries
   std::vector<Step> steps_;

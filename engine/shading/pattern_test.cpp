@@ -8,11 +8,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <vector>
 #include <string>
 
 #include "engine/shading/test_world.h"
 #include "parser/error.h"
 #include "rad/error.h"
+#include "rad/spectrum.h"
 
 namespace engine {
 namespace {
@@ -153,6 +156,122 @@ TEST(Pattern, ComponentsOfAMixtureAddUpToItsTotal) {
   const double unit = 1e4 * kOmega / kPi;
   expectColor(c.radiance[static_cast<std::size_t>(ComponentId::direct)], .3 * .8 * unit * sun.z(), 0, 0);
   expectColor(c.radiance[static_cast<std::size_t>(ComponentId::mirror)], .7 * .5, .7 * .5, .7 * .5);
+}
+
+TEST(Pattern, BrightdataInterpolatesADataFile) {
+  const FunctionFiles files;
+  files.write("d.dat", "# values at x = 0, 5, 10\n1\n0 10 3\n1 2 4\n");
+  const World w(litFloor("bd", "void brightdata bd 4 noop d.dat . Px\n0\n0\n"));
+  const auto e = w.engine(files.options());
+  expectColor(downAt(e, 5, 0), 2 * kDiffuse, 2 * kDiffuse, 2 * kDiffuse);
+  expectColor(downAt(e, 7.5, 0), 3 * kDiffuse, 3 * kDiffuse, 3 * kDiffuse);
+}
+
+TEST(Pattern, ColordataTakesOneOrThreeArgumentFunctions) {
+  const FunctionFiles files;
+  files.write("d.dat", "1\n0 10 3\n1 2 4\n");
+  files.write("e.dat", "1\n0 10 3\n.5 .5 .5\n");
+  files.write("f.cal", "half(x) = x / 2;\n");
+  // red(r,g,b) takes the three values; half takes green's own.
+  const World w(litFloor("cd", "void colordata cd 8 red half blue d.dat e.dat d.dat f.cal Px\n0\n0\n"));
+  const auto e = w.engine(files.options());
+  expectColor(downAt(e, 5, 0), 2 * kDiffuse, .25 * kDiffuse, 2 * kDiffuse);
+}
+
+TEST(Pattern, TexdataPerturbsLikeTexfunc) {
+  const FunctionFiles files;
+  files.write("x.dat", "1\n-20 20 2\n.5 .5\n");
+  files.write("z.dat", "1\n-20 20 2\n0 0\n");
+  files.write("t.cal", "dx(x, y, z) = x;\ndy(x, y, z) = y;\ndz(x, y, z) = z;\n");
+  const World w(litFloor("t", "void texdata t 8 dx dy dz x.dat z.dat z.dat t.cal Px\n0\n0\n"));
+  const auto e = w.engine(files.options());
+  const double v = kDiffuse / std::sqrt(1.25);
+  expectColor(downAt(e, 0, 0), v, v, v, 1e-5);
+}
+
+// A 2x2 picture: bottom row (.25 grey, white), top row (.5 grey, (.5, .25, 1)),
+// as RGBE mantissas that Radiance reads as the middle of their step
+// ((m + .5) / 256 times the exponent's power of two).
+std::string twoByTwo() {
+  std::string s = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 2\n";
+  const auto px = [&](int r, int g, int b, int e) { s += {char(r), char(g), char(b), char(e)}; };
+  px(128, 128, 128, 128), px(64, 32, 128, 129);   // top: .5 grey, (.5 .25 1)
+  px(128, 128, 128, 127), px(128, 128, 128, 129); // bottom: .25 grey, white
+  return s;
+}
+
+TEST(Pattern, ColorpictReadsAPictureAtUV) {
+  const FunctionFiles files;
+  files.write("p.hdr", twoByTwo());
+  const World w(litFloor("cp", "void colorpict cp 7 red green blue p.hdr . Px Py\n0\n0\n"));
+  const auto e = w.engine(files.options());
+  const auto decoded = [](int m, int e) { return (m + .5) / 256 * std::ldexp(1.0, e - 128); };
+  expectColor(downAt(e, 1, 1), decoded(64, 129) * kDiffuse, decoded(32, 129) * kDiffuse, decoded(128, 129) * kDiffuse);
+  const double mid = (decoded(128, 127) + decoded(128, 129)) / 2;  // between the bottom pixels' centres
+  expectColor(downAt(e, .5, 0), mid * kDiffuse, mid * kDiffuse, mid * kDiffuse);
+}
+
+TEST(Pattern, MixpictAndMixdataChooseMaterials) {
+  const FunctionFiles files;
+  files.write("p.hdr", twoByTwo());
+  files.write("d.dat", "1\n0 1 2\n0 1\n");
+  const std::string scene = kSun + sunAt({0, 0, 1}) +
+                            "void plastic red 0 0 5 .8 0 0 0 0\n"
+                            "void plastic blue 0 0 5 0 0 .4 0 0\n"
+                            "void mixpict mp 7 red blue grey p.hdr . Px Py\n0\n0\n"
+                            "void mixdata md 6 red blue noop d.dat . Px-2\n0\n0\n" +
+                            square("mp", "left", -10, -10, 2, 10, 0) + square("md", "right", 2, -10, 10, 10, 0);
+  const World w(scene);
+  const auto e = w.engine(files.options());
+  const double unit = 1e4 * kOmega / kPi;
+  // White in the picture (a little over 1): all red. The bottom left
+  // pixel's grey is its value, (128.5 / 256) / 2.
+  expectColor(downAt(e, 1, 0), .8 * unit, 0, 0, 1e-5);
+  const double g = 128.5 / 512;
+  expectColor(downAt(e, 0, 0), g * .8 * unit, 0, (1 - g) * .4 * unit, 1e-5);
+  // The data rise from 0 to 1 over x - 2 in 0..1.
+  expectColor(downAt(e, 2.5, 0), .5 * .8 * unit, 0, .5 * .4 * unit, 1e-5);
+}
+
+TEST(Pattern, TextPatternsFollowTheGlyphs) {
+  const FunctionFiles files;
+  std::ifstream font(CAPICT_SOURCE_DIR "/rad/testdata/radiance/tiny.fnt");
+  files.write("tiny.fnt", std::string(std::istreambuf_iterator<char>(font), {}));
+  // One 'I' in the unit cell whose upper left corner is (0, 1): its bar is
+  // x in (110, 145)/255.
+  const std::string place = "0 1 0  1 0 0  0 -1 0";
+  const World w(litFloor("bt", "void brighttext bt 3 tiny.fnt . I\n0\n11 " + place + " 1 .2\n"));
+  const auto e = w.engine(files.options());
+  expectColor(downAt(e, .5, .5), kDiffuse, kDiffuse, kDiffuse);
+  expectColor(downAt(e, .2, .5), .2 * kDiffuse, .2 * kDiffuse, .2 * kDiffuse);
+
+  const std::string scene = kSun + sunAt({0, 0, 1}) +
+                            "void plastic red 0 0 5 .8 0 0 0 0\n"
+                            "void plastic blue 0 0 5 0 0 .4 0 0\n"
+                            "void mixtext mt 5 red blue tiny.fnt . I\n0\n9 " + place + "\n" +
+                            "void colortext ct 3 tiny.fnt . I\n0\n15 " + place + " 1 .5 .25 .1 .1 .1\n" +
+                            "ct plastic q 0 0 5 .5 .5 .5 0 0\n" +
+                            square("mt", "left", -10, -10, 0, 10, 0) + square("q", "right", 0, -10, 10, 10, 0);
+  const World w2(scene);
+  const auto e2 = w2.engine(files.options());
+  const double unit = 1e4 * kOmega / kPi;
+  expectColor(downAt(e2, .5, .5), kDiffuse, .5 * kDiffuse, .25 * kDiffuse);
+  expectColor(downAt(e2, .9, .5), .1 * kDiffuse, .1 * kDiffuse, .1 * kDiffuse);
+  expectColor(downAt(e2, -.5, .5), 0, 0, .4 * unit);
+}
+
+TEST(Pattern, SpectraBecomeRgbFactors) {
+  const FunctionFiles files;
+  files.write("flat.cal", "one(nm) = 1;\n");
+  // Three samples from the longer wavelength down are taken as RGB.
+  const World w(litFloor("sp", "void spectrum sp\n0\n0\n5 700 400 .5 .25 1\n"));
+  const auto e = w.engine(files.options());
+  const rad::Color rgb = rad::spectrumPrimitiveRgb(std::vector<double>{700, 400, .5, .25, 1});
+  expectColor(downAt(e, 0, 0), rgb[0] * kDiffuse, rgb[1] * kDiffuse, rgb[2] * kDiffuse);
+  // A flat spectral function over the visible band is (nearly) white.
+  const World w2(litFloor("sf", "void specfunc sf 2 one flat.cal\n0\n2 380 780\n"));
+  const rad::Color c = downAt(w2.engine(files.options()), 0, 0);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i] / kDiffuse, 1.0, 0.05) << i;
 }
 
 TEST(Pattern, UndefinedNamesAreReportedWhenTheSceneLoads) {
