@@ -40,7 +40,12 @@ add_subdirectory(parser)
 add_subdirectory(engine)
 add_subdirectory(pfilt)
 add_subdirectory(pcompare)
+add_subdirectory(rcalc)
 add_subdirectory(tests)
+
+# The toolchain's library (function files such as rayinit.cal), found by the
+# programs after RAYPATH (rad/library_dir.h).
+install(DIRECTORY lib/ DESTINATION share/capict/lib)
 if(CAPICT_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -37,8 +37,9 @@ class ProgramBuilder {
   ProgramBuilder& operator=(ProgramBuilder&&) noexcept;
 
   // Definitions, in order. A source with the name and context of one added
-  // before is skipped (Radiance loads a file once per context).
-  void addSource(Source source);
+  // before is skipped (Radiance loads a file once per context) unless
+  // once_per_context is false (rcalc's -e and -f, read as often as given).
+  void addSource(Source source, bool once_per_context = true);
   // A global name every Context supplies (Dx, Px, ...).
   HostId addHostVariable(std::string name);
   // A global function supplied per Context (Context::setHostFunction); arity

@@ -5,6 +5,7 @@
 // computing the constants.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <optional>
@@ -66,8 +67,8 @@ ProgramBuilder::~ProgramBuilder() = default;
 ProgramBuilder::ProgramBuilder(ProgramBuilder&&) noexcept = default;
 ProgramBuilder& ProgramBuilder::operator=(ProgramBuilder&&) noexcept = default;
 
-void ProgramBuilder::addSource(Source source) {
-  if (!state_->loaded.emplace(source.name, source.context).second) return;
+void ProgramBuilder::addSource(Source source, bool once_per_context) {
+  if (!state_->loaded.emplace(source.name, source.context).second && once_per_context) return;
   state_->sources.push_back(std::move(source));
 }
 
@@ -403,12 +404,13 @@ class Linker {
   // sqrt(-1)) is Radiance's "bad constant expression", or is left to warn at
   // evaluation with lenient constants.
   int32_t addNode(Program::Node node, const std::vector<int32_t>& kids, SourcePos pos) {
-    if (isPure(node.op) && !kids.empty() &&
+    const bool foldable = isPure(node.op) || node.op == Op::choose || node.op == Op::select;
+    if (foldable && !kids.empty() &&
         std::all_of(kids.begin(), kids.end(), [&](int32_t k) { return p_.nodes_[k].op == Op::number; })) {
       std::vector<double> a;
       for (const int32_t k : kids) a.push_back(p_.nodes_[k].value);
       Warning warning = Warning::none;
-      const double v = applyPure(node.op, a.data(), static_cast<int>(a.size()), warning);
+      const double v = foldChoice(node.op, a, warning);
       if (warning == Warning::none) return leaf(Op::number, -1, v, pos);
       if (!st_.lenient) failHere(pos, "bad constant expression");
     }
@@ -418,6 +420,27 @@ class Linker {
     p_.kids_.insert(p_.kids_.end(), kids.begin(), kids.end());
     p_.nodes_.push_back(node);
     return static_cast<int32_t>(p_.nodes_.size() - 1);
+  }
+
+  // The value of a foldable operation on numbers: if() and select() as
+  // Radiance's library computes them, the pure operations by applyPure.
+  static double foldChoice(Op op, const std::vector<double>& a, Warning& warning) {
+    double v = 0;
+    if (op == Op::choose) {
+      v = a[0] > 0 ? a[1] : a[2];
+    } else if (op == Op::select) {
+      const double rounded = a[0] + .5;
+      if (a[0] < -.5 || !(rounded < static_cast<double>(a.size()))) {
+        warning = Warning::domain;
+        return 0;
+      }
+      const auto i = static_cast<size_t>(rounded);
+      v = i == 0 ? static_cast<double>(a.size() - 1) : a[i];
+    } else {
+      return applyPure(op, a.data(), static_cast<int>(a.size()), warning);
+    }
+    if (!std::isfinite(v)) warning = std::isnan(v) ? Warning::domain : Warning::range;
+    return v;
   }
 
   [[noreturn]] void failHere(SourcePos pos, const std::string& reason) const {

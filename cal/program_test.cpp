@@ -102,7 +102,7 @@ TEST(CalProgram, IfIsLazyAndTrueAboveZero) {
   EXPECT_EQ(valueOf("v = if(0, 2, 3);"), 3);
   EXPECT_EQ(valueOf("v = if(-1, 2, 3);"), 3);
   // The branch not taken is not evaluated (it would be out of range).
-  EXPECT_EQ(valueOf("v = if(1, 2, select(5, 1));"), 2);
+  EXPECT_EQ(valueOf("v = if(1, 2, arg(2));"), 2);
   EXPECT_EQ(valueOf("fact(n) = if(n - .5, n * fact(n - 1), 1); v = fact(5);"), 120);
 }
 
@@ -112,7 +112,7 @@ TEST(CalProgram, SelectRoundsAndCounts) {
   EXPECT_EQ(valueOf("v = select(2.6, 7, 8, 9);"), 9);
   EXPECT_EQ(valueOf("v = select(1.4, 7, 8, 9);"), 7);
   EXPECT_EQ(valueOf("v = select(-0.4, 7, 8, 9);"), 3);
-  EXPECT_EQ(valueOf("v = select(2, 7, 8, select(9, 1));"), 8);  // lazy
+  EXPECT_EQ(valueOf("v = select(2, 7, 8, arg(2));"), 8);  // lazy
   // Out of range: Radiance's domain error, 0 with a warning.
   EXPECT_EQ(warningsOf("v = select(x, 7, 8, 9); x = 4;"), (Warned{0, {"select(): domain error"}}));
   EXPECT_EQ(warningsOf("v = select(x, 7); x = -1;"), (Warned{0, {"select(): domain error"}}));
@@ -132,6 +132,8 @@ TEST(CalProgram, RadianceArithmeticWarnsAndGivesZero) {
   EXPECT_EQ(errorOf("v = sqrt(-1);"), "f.cal:1:5: bad constant expression");
   EXPECT_EQ(errorOf("v = x / 0;"), "f.cal:1:7: divide by zero constant");
   EXPECT_EQ(errorOf("k : log(0);"), "f.cal:1:5: bad constant expression");
+  EXPECT_EQ(errorOf("v = select(5, 1, 2);"), "f.cal:1:5: bad constant expression");
+  EXPECT_EQ(valueOf("v = if(-1, 2, select(1, 3));"), 3);  // folded
 }
 
 TEST(CalProgram, RadianceSimplifications) {
@@ -207,7 +209,7 @@ TEST(CalProgram, FunctionsPassedAsArguments) {
 
 TEST(CalProgram, ArgumentsAreEvaluatedWhenFirstUsed) {
   // An unused argument is never evaluated (this one would be out of range).
-  EXPECT_EQ(valueOf("f(a, b) = a; v = f(1, select(9, 1));"), 1);
+  EXPECT_EQ(valueOf("f(a, b) = a; v = f(1, arg(2));"), 1);
   EXPECT_EQ(valueOf("g(x, y) = if(x, y, 0); h(n) = g(n, 1 + h(n - 1)); v = h(3);"), 3);
   // One used several times has one value.
   EXPECT_EQ(valueOf("f(a) = a + a + a; v = f(2 * 3);"), 18);

@@ -5,8 +5,13 @@ file(GLOB RAD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM RAD_SOURCES ${RAD_TESTS})
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The toolchain's library folders (lib/ installed, and in the source tree).
+set(CAPICT_INSTALLED_LIB_DIR "${CMAKE_INSTALL_PREFIX}/share/capict/lib")
+set(CAPICT_SOURCE_LIB_DIR "${PROJECT_SOURCE_DIR}/lib")
+configure_file(library_dir.h.in ${PROJECT_BINARY_DIR}/generated/rad/library_dir.h @ONLY)
+
 add_library(rad ${RAD_SOURCES})
-target_include_directories(rad PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(rad PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(rad PUBLIC PNG::PNG OpenEXR::OpenEXR Eigen3::Eigen)
 
 add_executable(rad_test ${RAD_TESTS})

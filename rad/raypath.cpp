@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include "rad/library_dir.h"
+
 namespace rad {
 namespace {
 
@@ -16,6 +18,16 @@ bool readable(std::string_view base_dir, const std::string& path) {
 }
 
 }  // namespace
+
+std::string withToolchainLibrary(std::string_view search_path) {
+  std::string path(search_path);
+  // An empty path means the current directory: keep that entry explicit.
+  if (path.empty() || path.back() != ':') path += ':';
+  path += kInstalledLibraryDir;
+  path += ':';
+  path += kSourceLibraryDir;
+  return path;
+}
 
 std::optional<std::string> findOnRaypath(std::string_view name, std::string_view search_path,
                                          std::string_view base_dir) {

@@ -22,6 +22,12 @@ inline constexpr std::string_view kDefaultRaypath = ":/usr/local/lib/ray";
 // Relative paths are looked up from `base_dir` ("" = the process's current
 // directory); the result is not joined with it, so it reads as the name or a
 // directory of the search path does. "~user" names are not expanded.
+// The search path for files the toolchain ships (rayinit.cal, ...): the
+// given one (RAYPATH, or kDefaultRaypath when unset), then the toolchain's
+// own library folders (rad/library_dir.h), so that a user's file of the same
+// name wins.
+std::string withToolchainLibrary(std::string_view search_path);
+
 std::optional<std::string> findOnRaypath(std::string_view name, std::string_view search_path,
                                          std::string_view base_dir = {});
 

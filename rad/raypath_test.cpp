@@ -84,5 +84,16 @@ TEST_F(Raypath, MissingFileIsNullopt) {
   EXPECT_EQ(find("", "a:b"), std::nullopt);
 }
 
+TEST(ToolchainLibrary, IsSearchedAfterTheGivenPathAndHoldsRayinit) {
+  const std::string path = withToolchainLibrary("a:b");
+  EXPECT_EQ(path.rfind("a:b:", 0), 0u) << path;
+  EXPECT_EQ(withToolchainLibrary("").rfind(":/", 0), 0u);  // the current directory first
+  EXPECT_EQ(withToolchainLibrary("a:").rfind("a:/", 0), 0u);
+  // The build tree finds the source tree's lib/rayinit.cal.
+  const std::optional<std::string> found = findOnRaypath("rayinit.cal", withToolchainLibrary("/nonexistent"));
+  ASSERT_TRUE(found.has_value());
+  EXPECT_TRUE(found->ends_with("/lib/rayinit.cal")) << *found;
+}
+
 }  // namespace
 }  // namespace rad
