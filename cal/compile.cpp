@@ -388,6 +388,7 @@ class Linker {
     context_ = &asts_[d].context;
     params_ = &asts_[d].def->params;
     in_function_ = asts_[d].def->is_function;
+    flatten_ = !asts_[d].in_expression && !st_.lenient;
     node_range_[d].first = static_cast<int32_t>(p_.nodes_.size());
     p_.defs_[d].body = compile(asts_[d].def->body, false);
     node_range_[d].second = static_cast<int32_t>(p_.nodes_.size());
@@ -458,33 +459,63 @@ class Linker {
 
   bool isNumber(int32_t n, double v) const { return p_.nodes_[n].op == Op::number && p_.nodes_[n].value == v; }
 
-  // Radiance's simplifications of products, quotients and powers with a
-  // number operand (calexpr.c, made when it reduces constants): x/c is
-  // x*(1/c), x*0 and 0*x and 0/x are 0, 0^x is 0, x^0 and 1^x are 1, x^1 is
-  // x; x/0 is an error.
+  bool isNumber(int32_t n) const { return p_.nodes_[n].op == Op::number; }
+
+  // Radiance's simplifications of products and powers with a number operand
+  // (calexpr.c, made when it reduces constants): x*0, 0*x and 0/x are 0,
+  // 0^x is 0, x^0 and 1^x are 1, x^1 is x.
   std::optional<int32_t> simplify(char op, int32_t lhs, int32_t rhs, SourcePos pos) {
     if (st_.lenient) return std::nullopt;
-    const Program::Node& l = p_.nodes_[lhs];
-    const Program::Node& r = p_.nodes_[rhs];
-    if (l.op == Op::number && r.op == Op::number) return std::nullopt;  // folded
+    if (isNumber(lhs) && isNumber(rhs)) return std::nullopt;  // folded
     if (op == '*' || op == '/') {
-      if (r.op == Op::number) {
-        if (op == '/') {
-          if (r.value == 0) failHere(pos, "divide by zero constant");
-          Program::Node node;
-          node.op = Op::mul;
-          return addNode(node, {lhs, leaf(Op::number, -1, 1. / r.value, pos)}, pos);
-        }
-        if (r.value == 0) return rhs;
-      } else if (isNumber(lhs, 0)) {
-        return lhs;
-      }
+      if (op == '*' && isNumber(rhs, 0)) return rhs;
+      if (isNumber(lhs, 0)) return lhs;
     } else if (op == '^') {
       if (isNumber(lhs, 0)) return lhs;
       if (isNumber(rhs, 0) || isNumber(lhs, 1)) return leaf(Op::number, -1, 1, pos);
       if (isNumber(rhs, 1)) return lhs;
     }
     return std::nullopt;
+  }
+
+  // A sum or product in a definition, as Radiance optimises definitions
+  // (epflatten): the operands of nested sums (products) in one list, in
+  // order, their numbers combined into one at the place of the first.
+  int32_t chain(Op op, int32_t lhs, int32_t rhs, SourcePos pos) {
+    std::vector<int32_t> operands;
+    for (const int32_t side : {lhs, rhs}) {
+      const auto it = chains_.find(side);
+      if (it != chains_.end() && p_.nodes_[side].op == op) {
+        operands.insert(operands.end(), it->second.begin(), it->second.end());
+      } else {
+        operands.push_back(side);
+      }
+    }
+    const auto first = std::find_if(operands.begin(), operands.end(), [&](int32_t n) { return isNumber(n); });
+    if (first != operands.end()) {
+      double combined = p_.nodes_[*first].value;
+      for (auto it = first + 1; it != operands.end(); ++it) {
+        if (isNumber(*it)) combined = op == Op::add ? combined + p_.nodes_[*it].value : combined * p_.nodes_[*it].value;
+      }
+      const int32_t number = leaf(Op::number, -1, combined, pos);
+      std::vector<int32_t> kept;
+      for (auto it = operands.begin(); it != operands.end(); ++it) {
+        if (it == first) {
+          kept.push_back(number);
+        } else if (!isNumber(*it)) {
+          kept.push_back(*it);
+        }
+      }
+      operands = std::move(kept);
+    }
+    int32_t result = operands[0];
+    for (size_t i = 1; i < operands.size(); ++i) {
+      Program::Node node;
+      node.op = op;
+      result = addNode(node, {result, operands[i]}, pos);
+    }
+    if (operands.size() > 1) chains_[result] = std::move(operands);
+    return result;
   }
 
   int32_t compile(const Expr& e, bool conditional) {
@@ -504,14 +535,29 @@ class Linker {
       }
       case Expr::Kind::binary: {
         const int32_t lhs = compile(e.operands[0], conditional);
-        const int32_t rhs = compile(e.operands[1], conditional);
-        if (const std::optional<int32_t> s = simplify(e.op, lhs, rhs, e.pos)) return *s;
+        int32_t rhs = compile(e.operands[1], conditional);
+        char op = e.op;
+        // Radiance's parser (reducing constants) writes x - c as x + -c and
+        // x / c as x * (1/c), refusing x / 0.
+        if (!st_.lenient && isNumber(rhs) && !isNumber(lhs)) {
+          const double c = p_.nodes_[rhs].value;
+          if (op == '-') {
+            op = '+';
+            rhs = leaf(Op::number, -1, -c, e.pos);
+          } else if (op == '/') {
+            if (c == 0) failHere(e.pos, "divide by zero constant");
+            op = '*';
+            rhs = leaf(Op::number, -1, 1. / c, e.pos);
+          }
+        }
+        if (const std::optional<int32_t> s = simplify(op, lhs, rhs, e.pos)) return *s;
+        if ((op == '+' || op == '*') && flatten_) return chain(op == '+' ? Op::add : Op::mul, lhs, rhs, e.pos);
         Program::Node node;
-        node.op = e.op == '+'   ? Op::add
-                  : e.op == '-' ? Op::sub
-                  : e.op == '*' ? Op::mul
-                  : e.op == '/' ? Op::div
-                                : Op::pow;
+        node.op = op == '+'   ? Op::add
+                  : op == '-' ? Op::sub
+                  : op == '*' ? Op::mul
+                  : op == '/' ? Op::div
+                              : Op::pow;
         return addNode(node, {lhs, rhs}, e.pos);
       }
       case Expr::Kind::name: return compileName(e, conditional);
@@ -897,7 +943,10 @@ class Linker {
   const std::string* context_ = nullptr;
   const std::vector<std::string>* params_ = nullptr;
   bool in_function_ = false;
+  bool flatten_ = false;
   bool changed_ = false;
+  // The operands of each sum or product node built by chain().
+  std::unordered_map<int32_t, std::vector<int32_t>> chains_;
 };
 
 Program ProgramBuilder::build() && {

@@ -135,18 +135,26 @@ class Evaluator {
     return 0;
   }
 
-  // A library function's result as Radiance's libfunc() returns it: NaN and
-  // infinities are errors that give 0.
-  double checked(double v, Program::Op op) const {
-    if (std::isfinite(v)) return v;
-    return warn(std::isnan(v) ? Warning::domain : Warning::range, builtinName(op));
-  }
+  // Radiance's error state (cal_errno): a division by zero sets "range", a
+  // library function or power whose value is NaN "domain" and infinite
+  // "range", select() out of range "domain". Each library function and
+  // each power clears it before evaluating its arguments and, if it is set
+  // when it ends (by its own value or by anything evaluated within it, even
+  // an inner call that already warned), warns and gives 0.
+  static constexpr uint8_t kDomain = 1;
+  static constexpr uint8_t kRange = 2;
 
-  double pure(Program::Op op, const double* a, int count) const {
-    Warning w = Warning::none;
-    const double v = applyPure(op, a, count, w);
-    if (w != Warning::none) return warn(w, builtinName(op));
-    return v;
+  void clearError() const { context_.error_ = 0; }
+
+  // The end of a built-in's call (named only when it warns) or of a host
+  // function's (host >= 0).
+  double finishLibrary(double v, Program::Op op, int32_t host = -1) const {
+    if (context_.error_ == 0) {
+      if (std::isfinite(v)) return v;
+      context_.error_ = std::isnan(v) ? kDomain : kRange;
+    }
+    return warn(context_.error_ == kDomain ? Warning::domain : Warning::range,
+                host >= 0 ? std::string_view(program_.hostFunctionName(host)) : builtinName(op));
   }
 
   // select(): argument i + 1 of the n; 0 gives n - 1, the number of choices.
@@ -154,10 +162,13 @@ class Evaluator {
   template <typename Get>
   double select(double index, int n, Get&& get) const {
     const double rounded = index + .5;
-    if (index < -.5 || !(rounded < n)) return warn(Warning::domain, "select");
+    if (index < -.5 || !(rounded < n)) {
+      context_.error_ = kDomain;
+      return finishLibrary(0, Program::Op::select);
+    }
     const int i = static_cast<int>(rounded);
-    if (i == 0) return n - 1;
-    return checked(get(i), Program::Op::select);
+    if (i == 0) return finishLibrary(n - 1, Program::Op::select);
+    return finishLibrary(get(i), Program::Op::select);
   }
 
   // arg(n): the host's argument n (rounded); below 1, their count.
@@ -169,6 +180,7 @@ class Evaluator {
     return context_.host_args_[static_cast<size_t>(rounded) - 1];
   }
 
+  // The host function's value (the caller checks it as a library function's).
   double hostCall(int32_t function, int32_t n, std::span<const double> args) const {
     const HostFunction& f = context_.host_functions_[function];
     if (f.function == nullptr) {
@@ -176,9 +188,7 @@ class Evaluator {
       if (n < 0) throw CalError(program_.hostFunctionName(function), 0, 0, reason);
       program_.fail(n, reason);
     }
-    const double v = f.function(f.data, args);
-    if (std::isfinite(v)) return v;
-    return warn(std::isnan(v) ? Warning::domain : Warning::range, program_.hostFunctionName(function));
+    return f.function(f.data, args);
   }
 
   // A call of a built-in or host function whose arguments are all evaluated
@@ -192,11 +202,13 @@ class Evaluator {
       heap_args.resize(node.count);
       a = heap_args.data();
     }
+    clearError();
     for (int32_t i = 0; i < node.count; ++i) a[i] = eval(kids_[node.first + i], frame);
     if (node.op == Program::Op::host_call) {
-      return hostCall(node.target, n, std::span<const double>(a, node.count));
+      const double v = hostCall(node.target, n, std::span<const double>(a, node.count));
+      return finishLibrary(v, node.op, node.target);
     }
-    return pure(node.op, a, node.count);
+    return finishLibrary(applyLibrary(node.op, a, node.count), node.op);
   }
 
   // A call of a function parameter: its value is the id of the function the
@@ -213,8 +225,10 @@ class Evaluator {
       heap_args.resize(node.count);
       a = heap_args.data();
     }
+    const auto op = static_cast<Program::Op>(static_cast<int>(-1 - id));
+    clearError();
     for (int32_t i = 0; i < node.count; ++i) a[i] = eval(kids_[node.first + i], frame);
-    return pure(static_cast<Program::Op>(static_cast<int>(-1 - id)), a, node.count);
+    return finishLibrary(applyLibrary(op, a, node.count), op);
   }
 
   // A fresh start for each top-level evaluation (an earlier one may have
@@ -270,16 +284,20 @@ class Evaluator {
     reset(program, context);
     Evaluator evaluator(program, context);
     using Op = Program::Op;
+    evaluator.clearError();
     switch (callee.kind) {
-      case Program::Callee::Kind::host: return evaluator.hostCall(callee.index, -1, args);
+      case Program::Callee::Kind::host:
+        return evaluator.finishLibrary(evaluator.hostCall(callee.index, -1, args), Op::host_call, callee.index);
       case Program::Callee::Kind::builtin:
         switch (callee.op) {
-          case Op::choose: return evaluator.checked(args[0] > 0 ? args[1] : args[2], Op::choose);
+          case Op::choose: return evaluator.finishLibrary(args[0] > 0 ? args[1] : args[2], Op::choose);
           case Op::select:
             return evaluator.select(args[0], static_cast<int>(args.size()),
                                     [&](int i) { return args[static_cast<size_t>(i)]; });
-          case Op::host_arg: return evaluator.hostArgument(-1, args[0]);
-          default: return evaluator.pure(callee.op, args.data(), static_cast<int>(args.size()));
+          case Op::host_arg: return evaluator.finishLibrary(evaluator.hostArgument(-1, args[0]), Op::host_arg);
+          default:
+            return evaluator.finishLibrary(applyLibrary(callee.op, args.data(), static_cast<int>(args.size())),
+                                           callee.op);
         }
       case Program::Callee::Kind::definition: break;
     }
@@ -326,19 +344,27 @@ class Evaluator {
     switch (node.op) {
       case Op::number: return node.value;
       case Op::function_value: return node.value;
-      case Op::add: return eval(k[0], frame) + eval(k[1], frame);
+      case Op::add: {
+        // Radiance's sums start from 0 (so -0 + -0 is 0).
+        const double a = 0.0 + eval(k[0], frame);
+        return a + eval(k[1], frame);
+      }
       case Op::sub: return eval(k[0], frame) - eval(k[1], frame);
       case Op::mul: return eval(k[0], frame) * eval(k[1], frame);
       case Op::div: {
-        // Radiance evaluates the divisor first.
+        // Radiance evaluates the divisor first, and not the dividend of 0.
         const double d = eval(k[1], frame);
-        if (d == 0) return warn(Warning::division_by_zero, "");
+        if (d == 0) {
+          context_.error_ = kRange;
+          return warn(Warning::division_by_zero, "");
+        }
         return eval(k[0], frame) / d;
       }
       case Op::pow: {
+        clearError();
         const double x = eval(k[0], frame);
         const double v = std::pow(x, eval(k[1], frame));
-        if (std::isfinite(v)) return v;
+        if (context_.error_ == 0 && std::isfinite(v)) return v;
         return warn(Warning::illegal_power, "");
       }
       case Op::negate: return -eval(k[0], frame);
@@ -347,13 +373,19 @@ class Evaluator {
       case Op::param: return argument(frame, node.target);
       case Op::call: return callUser(n, node.target, frame);
       case Op::call_param: return callParam(n, frame);
-      case Op::host_arg: return hostArgument(n, eval(k[0], frame));
+      case Op::host_arg: {
+        clearError();
+        return finishLibrary(hostArgument(n, eval(k[0], frame)), Op::host_arg);
+      }
       case Op::channel:
         return context_.channels_.value == nullptr ? 0.0
                                                    : context_.channels_.value(context_.channels_.data, node.target);
       case Op::invalid: failInvalid(n);
-      case Op::choose: return checked(eval(k[0], frame) > 0 ? eval(k[1], frame) : eval(k[2], frame), Op::choose);
+      case Op::choose:
+        clearError();
+        return finishLibrary(eval(k[0], frame) > 0 ? eval(k[1], frame) : eval(k[2], frame), Op::choose);
       case Op::select:
+        clearError();
         return select(eval(k[0], frame), node.count, [&](int i) { return eval(k[i], frame); });
       case Op::rand:
       case Op::floor:
@@ -370,8 +402,9 @@ class Evaluator {
       case Op::atan:
       case Op::erf:
       case Op::erfc: {
+        clearError();
         const double x = eval(k[0], frame);
-        return pure(node.op, &x, 1);
+        return finishLibrary(applyLibrary(node.op, &x, 1), node.op);
       }
       case Op::host_call:
       case Op::min:

@@ -39,16 +39,15 @@ std::string_view builtinName(Op op) {
 double radianceRand(double x) {
   // calfunc.c's map: scale x by e (plus a term that keeps small x apart),
   // shift by pi/4 less its whole part, invert scaled by 1e5, and keep the
-  // fraction.
-  x *= 1.0 / (1.0 + x * x) + 2.71828182845904;
+  // fraction. Radiance's Linux build (-mfma) computes 1 + x*x as one fused
+  // multiply-add; so does this, for the same bits.
+  x *= 1.0 / std::fma(x, x, 1.0) + 2.71828182845904;
   x += .785398163397447 - std::floor(x);
   x = 1e5 / x;
   return x - std::floor(x);
 }
 
-namespace {
-
-double library(Op op, const double* a, int n) {
+double applyLibrary(Op op, const double* a, int n) {
   switch (op) {
     case Op::min: {
       // Radiance compares the first with the others from the last down.
@@ -90,11 +89,9 @@ double library(Op op, const double* a, int n) {
   }
 }
 
-}  // namespace
-
 double applyPure(Op op, const double* a, int n, Warning& warning) {
   switch (op) {
-    case Op::add: return a[0] + a[1];
+    case Op::add: return (0.0 + a[0]) + a[1];  // from 0, as Radiance sums
     case Op::sub: return a[0] - a[1];
     case Op::mul: return a[0] * a[1];
     case Op::div:
@@ -114,7 +111,7 @@ double applyPure(Op op, const double* a, int n, Warning& warning) {
     case Op::negate: return -a[0];
     default: break;
   }
-  const double v = library(op, a, n);
+  const double v = applyLibrary(op, a, n);
   if (std::isnan(v)) {
     warning = Warning::domain;
     return 0;

@@ -29,6 +29,8 @@ enum class Warning : uint8_t { none, division_by_zero, illegal_power, domain, ra
 // The value of a pure operation (isPure) on n operands; sets warning (and
 // returns 0) as Radiance does. Library functions' results are checked here.
 double applyPure(Op op, const double* operands, int n, Warning& warning);
+// A library function's (min..fnoise3) value as computed, unchecked.
+double applyLibrary(Op op, const double* operands, int n);
 
 // Radiance's rand(x): a value in [0, 1) from a chaotic map of x.
 double radianceRand(double x);

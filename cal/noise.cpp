@@ -44,9 +44,11 @@ int32_t cellOf(double x) {
   return static_cast<int32_t>(static_cast<uint32_t>(truncated - (x < 0 ? 1 : 0)));
 }
 
-double fade(double t) { return t * t * t * (t * (t * 6. - 15.) + 10.); }
+// Radiance's Linux build (-mfma) fuses each multiply-add below into one
+// operation with a single rounding; so does this, to give the same bits.
+double fade(double t) { return t * t * t * std::fma(t, std::fma(t, 6., -15.), 10.); }
 
-double lerp(double t, double a, double b) { return a + t * (b - a); }
+double lerp(double t, double a, double b) { return std::fma(t, b - a, a); }
 
 // The dot product of (x, y, z) with one of twelve edge directions of a cube
 // (sixteen with four repeated), chosen by the low four bits of the hash.
@@ -152,7 +154,7 @@ double fnoise3(double x, double y, double z) {
     }
     const double offset = static_cast<double>(size) * kStep;
     // The centre becomes the new cube's corner opposite its own side.
-    value[~side & 7] = mean + offset * seededAt(at);
+    value[~side & 7] = std::fma(offset, seededAt(at), mean);
     // The centres of the three faces that the new cube shares.
     for (int i = 0; i < 3; ++i) {
       at[i] += ((side >> i) & 1) != 0 ? size : -size;
@@ -160,7 +162,7 @@ double fnoise3(double x, double y, double z) {
       for (int k = 0; k < 8; ++k) {
         if ((~(k ^ side) & (1 << i)) != 0) face += value[k];
       }
-      value[~(side ^ (1 << i)) & 7] = 0.25 * face + offset * seededAt(at);
+      value[~(side ^ (1 << i)) & 7] = std::fma(0.25, face, offset * seededAt(at));
       at[i] = corner[i] + size;
     }
     // The midpoints of the three edges that it shares.
@@ -170,7 +172,7 @@ double fnoise3(double x, double y, double z) {
       at[j] += ((side >> j) & 1) != 0 ? size : -size;
       at[k] += ((side >> k) & 1) != 0 ? size : -size;
       const double edge = value[side & ~(1 << i)] + value[side | (1 << i)];
-      value[side ^ (1 << i)] = 0.5 * edge + offset * seededAt(at);
+      value[side ^ (1 << i)] = std::fma(0.5, edge, offset * seededAt(at));
       at[j] = corner[j] + size;
       at[k] = corner[k] + size;
     }

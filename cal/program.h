@@ -241,6 +241,9 @@ class Context {
   const Program* program_;
   int max_depth_;
   int depth_ = 0;
+  // Radiance's cal_errno (evaluate.cpp): 0, or the error since the library
+  // function or power being evaluated began.
+  uint8_t error_ = 0;
   uint64_t epoch_ = 1;
   std::vector<double> host_;
   std::vector<double> host_args_;

@@ -124,8 +124,13 @@ TEST(CalProgram, RadianceArithmeticWarnsAndGivesZero) {
   EXPECT_EQ(warningsOf("v = sqrt(x); x = -1;"), (Warned{0, {"sqrt(): domain error"}}));
   EXPECT_EQ(warningsOf("v = log(x); x = 0;"), (Warned{0, {"log(): range error"}}));
   EXPECT_EQ(warningsOf("v = exp(x); x = 1000;"), (Warned{0, {"exp(): range error"}}));
+  // An error inside a library function's arguments makes it fail too, as
+  // Radiance's cal_errno does (values and warnings from real rcalc).
   EXPECT_EQ(warningsOf("v = if(1, sqrt(x), 2); x = -1;"),
-            (Warned{0, {"sqrt(): domain error"}}));
+            (Warned{0, {"sqrt(): domain error", "if(): domain error"}}));
+  EXPECT_EQ(warningsOf("v = sqrt(4 + 1/x) + 1/x + sqrt(4); x = 0;"),
+            (Warned{2, {"Division by zero", "sqrt(): range error", "Division by zero"}}));
+  EXPECT_EQ(warningsOf("v = (1/x)^2; x = 0;"), (Warned{0, {"Division by zero", "Illegal power"}}));
   EXPECT_EQ(warningsOf("v = 1e300 * x; x = 1e300;"), (Warned{INFINITY, {}}));  // products are not checked
   // On numbers alone it is an error when the program is built (Radiance's
   // "bad constant expression"), unless constants are lenient (rcalc -n).
@@ -137,6 +142,12 @@ TEST(CalProgram, RadianceArithmeticWarnsAndGivesZero) {
 }
 
 TEST(CalProgram, RadianceSimplifications) {
+  // Sums and products in definitions are flattened and their numbers
+  // combined (epflatten): x/7*7 is x*1; sums start from 0 (-0 + -0 is 0).
+  EXPECT_EQ(valueOf("v = x/7*7 - x; x = 3;"), 0);
+  EXPECT_TRUE(std::isnan(valueOf("v = x*1e300*1e300; x = 0;")));
+  EXPECT_FALSE(std::signbit(valueOf("v = -x + -x; x = 0;")));
+  EXPECT_EQ(valueOf("v = x - 3 + 1; x = 0;"), -2);
   // x*0, 0/x, 0^x, x^0 and 1^x need not evaluate x (calexpr.c).
   EXPECT_EQ(valueOf("v = y * 0 + 0 / y + 0 ^ y + y ^ 0 + 1 ^ y; y = sqrt(-1 + z); z = 0;"), 2);
   EXPECT_EQ(valueOf("v = y / 4; y = 3;"), 0.75);
