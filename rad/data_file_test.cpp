@@ -17,12 +17,7 @@ using rad::testing::readReferenceRows;
 using rad::testing::readReferenceText;
 
 std::string errorOf(const std::string& text) {
-  try {
-    (void)readDataFile(text, "f.dat");
-  } catch (const FormatError& e) {
-    return e.what();
-  }
-  return "(accepted)";
+  return rad::testing::formatErrorOf([](std::string_view t, const std::string& n) { return readDataFile(t, n); }, text, "f.dat");
 }
 
 TEST(DataFile, ReadsEvenAndExplicitAxes) {

@@ -14,12 +14,7 @@ namespace {
 using rad::testing::readReferenceText;
 
 std::string errorOf(const std::string& text) {
-  try {
-    (void)readFont(text, "f.fnt");
-  } catch (const FormatError& e) {
-    return e.what();
-  }
-  return "(accepted)";
+  return rad::testing::formatErrorOf([](std::string_view t, const std::string& n) { return readFont(t, n); }, text, "f.fnt");
 }
 
 TEST(Font, ReadsOurTestFont) {

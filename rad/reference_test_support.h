@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "rad/error.h"
+
 namespace rad::testing {
 
 inline std::filesystem::path radianceReference(const std::string& name) {
@@ -34,6 +36,18 @@ inline std::string readReferenceText(const std::string& name) {
   std::ifstream in(radianceReference(name), std::ios::binary);
   EXPECT_TRUE(in) << "missing reference file " << radianceReference(name);
   return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// The message of the FormatError that reading `text` with `reader(text,
+// file_name)` throws, or "(accepted)".
+template <class Reader>
+std::string formatErrorOf(Reader reader, const std::string& text, const std::string& file_name) {
+  try {
+    (void)reader(text, file_name);
+  } catch (const FormatError& e) {
+    return e.what();
+  }
+  return "(accepted)";
 }
 
 }  // namespace rad::testing
