@@ -103,6 +103,15 @@ int efficacyBin(double clearness, double top) {
   return bin;
 }
 
+// A double in single precision, as gendaylit stores some of its values;
+// beyond float's range, infinite (a plain conversion would be undefined).
+float single(double v) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  if (v > kMax) return std::numeric_limits<float>::infinity();
+  if (v < -kMax) return -std::numeric_limits<float>::infinity();
+  return static_cast<float>(v);
+}
+
 // The luminance model's bin (gendaylit looks it up in single precision).
 int luminanceBin(float clearness) {
   int bin = 0;
@@ -115,7 +124,7 @@ int luminanceBin(float clearness) {
 std::array<double, 5> perezCoefficients(double zenith, double clearness, double brightness) {
   // Perez's correction: intermediate skies are not darker than delta 0.2.
   if (clearness > 1.065 && clearness < 2.8 && brightness < 0.2) brightness = 0.2;
-  const int bin = luminanceBin(static_cast<float>(clearness));
+  const int bin = luminanceBin(single(clearness));
   const BinCoefficients& x = kPerez[static_cast<std::size_t>(bin)];
   const auto linear = [&](int i) {
     const auto& t = x[static_cast<std::size_t>(i)];
@@ -201,7 +210,7 @@ struct Daylight {
   // Sunrise and sunset in solar hours (the IES declination, in the single
   // precision gendaylit works them out in).
   double halfDay() const {
-    const float w = static_cast<float>(-1 * (std::tan(site.latitude) * std::tan(solar::declination(solar::dayOfYear(month, day)))));
+    const float w = single(-1 * (std::tan(site.latitude) * std::tan(solar::declination(solar::dayOfYear(month, day)))));
     const float root = 1.0f - w * w;
     return (kPi / 2 - std::atan2(static_cast<double>(w), std::sqrt(static_cast<double>(root)))) * 180 / (kPi * 15);
   }
@@ -481,7 +490,7 @@ void Daylight::compute() {
       const double t = radians(theta);
       const double cos_gamma = std::cos(zenith) * std::cos(t) + std::sin(zenith) * std::sin(t) * std::cos(radians(phi));
       const double gamma = cos_gamma > 1 ? 0 : std::acos(cos_gamma);
-      const auto luminance = static_cast<float>(relativeLuminance(coefficients, t, gamma));
+      const float luminance = single(relativeLuminance(coefficients, t, gamma));
       integral += luminance * std::cos(radians(theta));
     }
   }
@@ -615,10 +624,10 @@ void parseOptions(const std::vector<std::string>& argv, Daylight& d) {
         break;
       case 'l':
         for (int k = 0; k < 4; ++k) {
-          d.locus[static_cast<std::size_t>(k)] = static_cast<float>(real());
+          d.locus[static_cast<std::size_t>(k)] = single(real());
           d.locus[static_cast<std::size_t>(k + 4)] = d.locus[static_cast<std::size_t>(k)];
         }
-        for (int k = 8; k < 11; ++k) d.locus[static_cast<std::size_t>(k)] = static_cast<float>(real());
+        for (int k = 8; k < 11; ++k) d.locus[static_cast<std::size_t>(k)] = single(real());
         break;
       case 't':
       case 'b': value(); break;  // accepted, not used by the Perez sky
@@ -652,7 +661,7 @@ void parseOptions(const std::vector<std::string>& argv, Daylight& d) {
         d.input = Input::global_irradiance;
         d.global_irradiance = real();
         break;
-      case 'i': d.interval = static_cast<float>(real()); break;
+      case 'i': d.interval = single(real()); break;
       default: useError("unknown option: " + word);
     }
   }

@@ -32,6 +32,8 @@ else
 fi
 for f in tests/data/scenes/*.rad tests/data/scenes/sub/*.rad; do cp -f "$f" "$corpus/" 2>/dev/null || true; done
 printf 'void plastic p 0 0 5 1 1 1 0 0\n!genbox p b 1 1 1 -r .1 | xform -a 2 -rz 45\np alias q p\n' > "$corpus/tiny.rad"
+printf '!gensky 3 21 12:30EST +s -a 40 -o 75 -y 2024\n!gensky -ang 50 30 -B 100 -i | xform -rz 9\n' > "$corpus/gensky.rad"
+printf '!gendaylit 6 21 5.1 -W 300 80 -i 60 -a 50\n!gendaylit -ang 40 20 -L 50000 9000 -C -O 2\n' > "$corpus/gendaylit.rad"
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/parser/fuzz/scene_parser_fuzz -max_total_time="$seconds" -max_len=16384 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
 

@@ -6,5 +6,6 @@ if(TARGET gensky AND TARGET gendaylit)
   target_compile_definitions(sky_conformance_test PRIVATE CAPICT_SKY_DATA="${CMAKE_CURRENT_LIST_DIR}/data/sky"
                              SKY_BIN_DIR="$<TARGET_FILE_DIR:gensky>")
   add_dependencies(sky_conformance_test gensky gendaylit)
-  gtest_discover_tests(sky_conformance_test DISCOVERY_TIMEOUT 60)
+  # Listed when the tests run, so that a changed data file is seen without a rebuild.
+  gtest_discover_tests(sky_conformance_test DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 endif()
