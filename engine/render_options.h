@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rad/color.h"
+#include "rad/raypath.h"
 
 namespace engine {
 
@@ -37,9 +38,9 @@ struct RenderOptions {
   enum class AmbientSet : std::uint8_t { none, exclude, include };
   AmbientSet ambient_set = AmbientSet::none;
   std::vector<std::string> ambient_set_names;
-  // Where function files (and rayinit.cal) are found: RAYPATH, then the
-  // toolchain's own library.
-  std::string function_path{".:lib"};
+  // Where function files, data files, pictures and fonts (and rayinit.cal)
+  // are found: RAYPATH, then the toolchain's own library.
+  std::string function_path = rad::withToolchainLibrary(rad::kDefaultRaypath);
   // Limits.
   int max_reflections = 7;     // -lr (<= 0: Russian roulette, see rpict-options.md §5)
   double min_weight = 1e-4;    // -lw

@@ -86,8 +86,13 @@ errors)
   expect_fail_with 2 "tpict: missing.rad: cannot open file: No such file or directory" "$TPICT" missing.rad
   printf 'void plastic p 0 0 4 1 1 1 0\n' > bad.rad
   expect_fail_with 1 "tpict: bad.rad:1: plastic 'p': expected 5 real arguments, got 4" "$TPICT" bad.rad
-  printf 'void brightfunc b 2 x x.cal 0 0\nb plastic p 0 0 5 1 1 1 0 0\np sphere s 0 0 4 0 0 0 1\n' > unsup.rad
+  printf 'void plastic p 0 0 5 1 1 1 0 0\nvoid antimatter a 1 p 0 0\na sphere s 0 0 4 0 0 0 1\n' > unsup.rad
   expect_fail_with 1 "not supported yet" "$TPICT" unsup.rad
+  # A function file the scene names is looked for when the scene is loaded.
+  printf 'void brightfunc b 2 x x.cal 0 0\nb plastic p 0 0 5 1 1 1 0 0\np sphere s 0 0 4 0 0 0 1\n' > nofile.rad
+  expect_fail_with 1 "tpict: nofile.rad:1: brightfunc 'b': cannot find function file \"x.cal\"" "$TPICT" nofile.rad
+  printf 'void brightfunc b 2 y+ . 0 0\nb plastic p 0 0 5 1 1 1 0 0\np sphere s 0 0 4 0 0 0 1\n' > syntax.rad
+  expect_fail_with 1 "tpict: syntax.rad:1: brightfunc 'b'" "$TPICT" syntax.rad
   expect_fail_with 1 "illegal horizontal view size" "$TPICT" -vh 200 room.rad
   # Ambient files: one that cannot be created is a system error, one that is
   # not an ambient file bad input.

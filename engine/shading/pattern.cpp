@@ -294,7 +294,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
   std::vector<char> reaches(objects.size(), 0);  // 1: no, 2: yes (mixture sides reach a material)
 
   // The modifier of that name defined last before object `before` (lastmod()).
-  const auto lastModifier = [&](std::int32_t before, std::string_view name) {
+  const auto last_modifier = [&](std::int32_t before, std::string_view name) {
     for (std::int32_t i = before - 1; i >= 0; --i)
       if (at(i).name == name && parser::isModifier(at(i).type)) return i;
     return parser::kVoid;
@@ -302,13 +302,13 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
   const auto side = [&](std::int32_t mix, std::size_t k) {
     const std::string_view name = at(mix).strings[k];
     if (name == "void") return parser::kVoid;
-    const std::int32_t m = lastModifier(mix, name);
+    const std::int32_t m = last_modifier(mix, name);
     if (m == parser::kVoid) fail(scene, at(mix), "undefined modifier \"" + std::string(name) + "\"");
     return m;
   };
 
   // Whether shading can reach a material from object m (through patterns and mixtures).
-  std::function<bool(std::int32_t)> reachesMaterial = [&](std::int32_t m) -> bool {
+  std::function<bool(std::int32_t)> reaches_material = [&](std::int32_t m) -> bool {
     for (; m != parser::kVoid; m = at(m).modifier) {
       const parser::Object& o = at(m);
       if (o.type == Type::alias && !o.strings.empty()) return o.material != parser::kVoid;
@@ -317,7 +317,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         char& r = reaches[static_cast<std::size_t>(m)];
         if (!r) {
           if (o.strings.size() < 2) fail(scene, o, "bad # arguments");
-          r = (reachesMaterial(side(m, 0)) || reachesMaterial(side(m, 1))) ? 2 : 1;
+          r = (reaches_material(side(m, 0)) || reaches_material(side(m, 1))) ? 2 : 1;
         }
         if (r == 2) return true;
       }
@@ -326,19 +326,19 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
   };
 
   // The step for a pattern, texture or mixture object (decoded once).
-  std::function<std::int32_t(std::int32_t)> stepFor;
+  std::function<std::int32_t(std::int32_t)> step_for;
   // The patterns met walking from m to void; a material there conflicts.
   std::function<void(std::int32_t, std::int32_t, std::vector<std::int32_t>&)> collect =
       [&](std::int32_t m, std::int32_t surface, std::vector<std::int32_t>& out) {
         for (; m != parser::kVoid; m = at(m).modifier) {
           const parser::Object& o = at(m);
           if (o.type == Type::alias) continue;  // a pass-through alias: shading it is shading its target
-          if ((flags(m) & parser::kMaterial) || ((flags(m) & parser::kMixture) && reachesMaterial(m)))
+          if ((flags(m) & parser::kMaterial) || ((flags(m) & parser::kMixture) && reaches_material(m)))
             fail(scene, at(surface), "conflicting material \"" + std::string(o.name) + "\"");
-          out.push_back(stepFor(m));
+          out.push_back(step_for(m));
         }
       };
-  const auto appendChain = [&](const std::vector<std::int32_t>& list, std::int32_t& first, std::int32_t& count) {
+  const auto append_chain = [&](const std::vector<std::int32_t>& list, std::int32_t& first, std::int32_t& count) {
     first = static_cast<std::int32_t>(chain_.size());
     count = static_cast<std::int32_t>(list.size());
     chain_.insert(chain_.end(), list.begin(), list.end());
@@ -346,7 +346,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
 
   // A primitive's arguments as Radiance's p_*.c, t_*.c, mx_*.c and text.c
   // read them (string argument positions in their comments).
-  const auto decodeStep = [&](const parser::Object& o, bool material_mixture) -> Step {
+  const auto decode_step = [&](const parser::Object& o, bool material_mixture) -> Step {
     Step s;
     s.args = o.reals;
     const auto need = [&](std::size_t strings, std::size_t reals = 0) {
@@ -354,7 +354,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
     };
     const Step::Kind mix = material_mixture ? Step::Kind::material_mixture : Step::Kind::pattern_mixture;
     std::string context;
-    const auto functionFile = [&](std::size_t k) { context = builder.loadFunctionFile(o, k); };
+    const auto function_file = [&](std::size_t k) { context = builder.loadFunctionFile(o, k); };
     const auto expressions = [&](std::size_t first, std::size_t count) {
       for (std::size_t k = 0; k < count; ++k) s.expressions[k] = builder.expression(o, first + k, context);
       s.expression_count = static_cast<std::int8_t>(count);
@@ -366,7 +366,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
       s.own_arity[k] = arity == cal::kOwnArity;
       s.function_arg[k] = static_cast<std::int8_t>(arg);
     };
-    const auto dataSets = [&](std::size_t first, std::size_t count) {
+    const auto data_sets = [&](std::size_t first, std::size_t count) {
       for (std::size_t k = 0; k < count; ++k) {
         s.data[k] = k > 0 && o.strings[first + k] == o.strings[first] ? s.data[0]
                                                                      : builder.dataFile(o, o.strings[first + k]);
@@ -376,34 +376,34 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
     };
     switch (o.type) {
       case Type::brightfunc:  // value file xf
-        need(2), functionFile(1), expressions(0, 1);
+        need(2), function_file(1), expressions(0, 1);
         s.transform = builder.transformOf(o, 2);
         break;
       case Type::colorfunc:  // red green blue file xf
       case Type::texfunc:    // dx dy dz file xf
-        need(4), functionFile(3), expressions(0, 3);
+        need(4), function_file(3), expressions(0, 3);
         s.transform = builder.transformOf(o, 4);
         s.kind = o.type == Type::texfunc ? Step::Kind::texture : Step::Kind::color;
         s.value_count = 3;
         break;
       case Type::mixfunc:  // fore back coefficient file xf
-        need(4), functionFile(3), expressions(2, 1);
+        need(4), function_file(3), expressions(2, 1);
         s.transform = builder.transformOf(o, 4);
         s.kind = mix;
         break;
       case Type::brightdata: {  // func data file x1..xn xf
         need(4);
         s.source = Step::Source::data;
-        const std::size_t n = dataSets(1, 1);
-        need(3 + n), functionFile(2), expressions(3, n), function(0, 1);
+        const std::size_t n = data_sets(1, 1);
+        need(3 + n), function_file(2), expressions(3, n), function(0, 1);
         break;
       }
       case Type::colordata:  // rfunc gfunc bfunc rdata gdata bdata file x1..xn xf
       case Type::texdata: {  // xfunc yfunc zfunc xdata ydata zdata file x1..xn xf
         need(8);
         s.source = Step::Source::data;
-        const std::size_t n = dataSets(3, 3);
-        need(7 + n), functionFile(6), expressions(7, n);
+        const std::size_t n = data_sets(3, 3);
+        need(7 + n), function_file(6), expressions(7, n);
         for (std::size_t k = 0; k < 3; ++k) function(k, cal::kOwnArity);
         s.kind = o.type == Type::texdata ? Step::Kind::texture : Step::Kind::color;
         s.value_count = 3;
@@ -413,8 +413,8 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
       case Type::mixdata: {  // fore back func data file x1..xn xf
         need(6);
         s.source = Step::Source::data;
-        const std::size_t n = dataSets(3, 1);
-        need(5 + n), functionFile(4), expressions(5, n), function(2, 1);
+        const std::size_t n = data_sets(3, 1);
+        need(5 + n), function_file(4), expressions(5, n), function(2, 1);
         s.kind = mix;
         break;
       }
@@ -422,7 +422,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         need(7);
         s.source = Step::Source::picture;
         s.data[0] = builder.picture(o, o.strings[3]);
-        functionFile(4), expressions(5, 2);
+        function_file(4), expressions(5, 2);
         for (std::size_t k = 0; k < 3; ++k) function(k, cal::kOwnArity);
         s.kind = Step::Kind::color;
         s.value_count = 3;
@@ -432,7 +432,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         need(7);
         s.source = Step::Source::picture;
         s.data[0] = builder.picture(o, o.strings[3]);
-        functionFile(4), expressions(5, 2), function(2, cal::kOwnArity);
+        function_file(4), expressions(5, 2), function(2, cal::kOwnArity);
         s.kind = mix;
         break;
       case Type::brighttext:  // font textfile | font . words..; A R D fg bg [spacing]
@@ -495,7 +495,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         }
         break;
       case Type::specfunc:  // sfunc file xf; nmA nmB ...
-        need(2, 2), functionFile(1), function(0, 1);
+        need(2, 2), function_file(1), function(0, 1);
         s.transform = builder.transformOf(o, 2);
         s.source = Step::Source::spectral_function;
         s.kind = Step::Kind::color;
@@ -505,9 +505,9 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
       case Type::specdata: {  // func data file x1..xn-1 xf
         need(4);
         s.source = Step::Source::spectral_data;
-        const std::size_t n = dataSets(1, 1);
+        const std::size_t n = data_sets(1, 1);
         if (n < 2) fail(scene, o, "need at least 2-dimensional data");
-        need(2 + n), functionFile(2), expressions(3, n - 1), function(0, 2);
+        need(2 + n), function_file(2), expressions(3, n - 1), function(0, 2);
         s.kind = Step::Kind::color;
         break;
       }
@@ -517,12 +517,12 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
     return s;
   };
 
-  stepFor = [&](std::int32_t m) -> std::int32_t {
+  step_for = [&](std::int32_t m) -> std::int32_t {
     if (step_of[static_cast<std::size_t>(m)] >= 0) return step_of[static_cast<std::size_t>(m)];
     const parser::Object& o = at(m);
     if (!handles(o.type)) fail(scene, o, "type not supported yet");
     const bool mixture = flags(m) & parser::kMixture;
-    Step s = decodeStep(o, mixture && reachesMaterial(m));
+    Step s = decode_step(o, mixture && reaches_material(m));
     s.object = m;
     const auto index = static_cast<std::int32_t>(steps_.size());
     steps_.push_back(s);
@@ -532,8 +532,8 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
       collect(side(m, 0), m, fore);
       collect(side(m, 1), m, back);
       Step& made = steps_[static_cast<std::size_t>(index)];
-      appendChain(fore, made.fore_first, made.fore_count);
-      appendChain(back, made.back_first, made.back_count);
+      append_chain(fore, made.fore_first, made.fore_count);
+      append_chain(back, made.back_first, made.back_count);
     }
     return index;
   };
@@ -561,10 +561,10 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         collect(o.modifier, start, after);
         break;
       }
-      if ((flags(m) & parser::kMixture) && reachesMaterial(m)) {
+      if ((flags(m) & parser::kMixture) && reaches_material(m)) {
         if (o.modifier != parser::kVoid) fail(scene, o, "inappropriate modifier");
         e.material = m;
-        const std::int32_t step = stepFor(m);
+        const std::int32_t step = step_for(m);
         mixture_of_[static_cast<std::size_t>(m)] = static_cast<std::int32_t>(mixtures_.size());
         Mixture mix{side(m, 0), side(m, 1), step};
         mixtures_.push_back(mix);
@@ -572,11 +572,11 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
           if (s != parser::kVoid) walk(s);
         break;
       }
-      before.push_back(stepFor(m));
+      before.push_back(step_for(m));
       m = o.modifier;
     }
-    appendChain(before, e.before_first, e.before_count);
-    appendChain(after, e.after_first, e.after_count);
+    append_chain(before, e.before_first, e.before_count);
+    append_chain(after, e.after_first, e.after_count);
     entries_[static_cast<std::size_t>(start)] = e;
   };
 

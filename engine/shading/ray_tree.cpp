@@ -181,7 +181,7 @@ RayEngine::Result RayEngine::shadeMixture(const Patterns::Mixture& mix, const Pa
     std::array<double, kComponentCount> variance{};
     Result result;
   };
-  const auto shadeSide = [&](std::int32_t entry, double share, Side& out) {
+  const auto shade_side = [&](std::int32_t entry, double share, Side& out) {
     Path p = path;
     p.weight *= share;
     Split own;
@@ -197,8 +197,8 @@ RayEngine::Result RayEngine::shadeMixture(const Patterns::Mixture& mix, const Pa
                                         : shadeMaterial(entry, ray, hit, p, sampler, s, state);
   };
   Side fore, back;
-  if (coef > kTiny) shadeSide(mix.fore, coef, fore);
-  if (coef < 1.0 - kTiny) shadeSide(mix.back, 1.0 - coef, back);
+  if (coef > kTiny) shade_side(mix.fore, coef, fore);
+  if (coef < 1.0 - kTiny) shade_side(mix.back, 1.0 - coef, back);
   if (split) {
     for (std::size_t k = 0; k < kComponentCount; ++k) {
       split->radiance->radiance[k] += scaled(fore.radiance.radiance[k], coef) +

@@ -11,6 +11,7 @@
 #include "engine/shell/progress.h"
 #include "rad/error.h"
 #include "rad/program.h"
+#include "rad/raypath.h"
 
 namespace engine {
 
@@ -54,7 +55,7 @@ void RenderSession::prepare() {
   scene_options.commands.raypath = cmd_.raypath;
   scene_ = std::make_unique<parser::Scene>(parser::parseFiles(cmd_.scene_files, scene_options));
   RenderOptions render = cmd_.render;
-  render.function_path = cmd_.raypath;
+  render.function_path = rad::withToolchainLibrary(cmd_.raypath);
   if (render.uncorrelated)
     render.seed = static_cast<std::uint64_t>(
         std::chrono::system_clock::now().time_since_epoch().count());
