@@ -15,3 +15,7 @@ target_compile_definitions(geometry_bench PRIVATE CAPICT_SHARED_DIR="${CAPICT_SH
 # Irradiance-cache lookups per second (synthetic room, or AMBIENT_BENCH_FILE).
 add_executable(ambient_cache_bench ambient_cache_bench.cpp)
 target_link_libraries(ambient_cache_bench PRIVATE engine benchmark::benchmark)
+
+# The function language: expression evaluations per second per core.
+add_executable(cal_bench cal_bench.cpp)
+target_link_libraries(cal_bench PRIVATE cal benchmark::benchmark)
