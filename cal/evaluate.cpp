@@ -192,8 +192,9 @@ class Evaluator {
   }
 
   // A call of a built-in or host function whose arguments are all evaluated
-  // first (out of eval() so that its buffer does not enlarge eval's frame).
-  __attribute__((noinline)) double eagerCall(int32_t n, int32_t frame) {
+  // first (out of eval() so that its buffer does not enlarge eval's frame):
+  // node n's own op, or `op` for a built-in passed as a function.
+  __attribute__((noinline)) double eagerCall(int32_t n, int32_t frame, Program::Op op) {
     const Program::Node& node = nodes_[n];
     double inline_args[kInlineArgs];
     std::vector<double> heap_args;
@@ -204,31 +205,20 @@ class Evaluator {
     }
     clearError();
     for (int32_t i = 0; i < node.count; ++i) a[i] = eval(kids_[node.first + i], frame);
-    if (node.op == Program::Op::host_call) {
+    if (op == Program::Op::host_call) {
       const double v = hostCall(node.target, n, std::span<const double>(a, node.count));
-      return finishLibrary(v, node.op, node.target);
+      return finishLibrary(v, op, node.target);
     }
-    return finishLibrary(applyLibrary(node.op, a, node.count), node.op);
+    return finishLibrary(applyLibrary(op, a, node.count), op);
   }
 
   // A call of a function parameter: its value is the id of the function the
   // caller passed (compile.cpp), a definition or a built-in, whose argument
   // count the compiler has checked.
   __attribute__((noinline)) double callParam(int32_t n, int32_t frame) {
-    const Program::Node& node = nodes_[n];
-    const double id = argument(frame, node.target);
+    const double id = argument(frame, nodes_[n].target);
     if (id >= 0) return callUser(n, static_cast<int32_t>(id), frame);
-    double inline_args[kInlineArgs];
-    std::vector<double> heap_args;
-    double* a = inline_args;
-    if (node.count > kInlineArgs) {
-      heap_args.resize(node.count);
-      a = heap_args.data();
-    }
-    const auto op = static_cast<Program::Op>(static_cast<int>(-1 - id));
-    clearError();
-    for (int32_t i = 0; i < node.count; ++i) a[i] = eval(kids_[node.first + i], frame);
-    return finishLibrary(applyLibrary(op, a, node.count), op);
+    return eagerCall(n, frame, static_cast<Program::Op>(static_cast<int>(-1 - id)));
   }
 
   // A fresh start for each top-level evaluation (an earlier one may have
@@ -414,7 +404,7 @@ class Evaluator {
       case Op::noise3x:
       case Op::noise3y:
       case Op::noise3z:
-      case Op::fnoise3: return eagerCall(n, frame);
+      case Op::fnoise3: return eagerCall(n, frame, node.op);
     }
     return 0;
   }
