@@ -29,6 +29,8 @@ namespace cal {
 // argument: its name without a final ".cal" (any case); "" for "." (no file).
 std::string contextForFile(std::string_view file_argument);
 
+inline constexpr int kOwnArity = -1;
+
 class ProgramBuilder {
  public:
   ProgramBuilder();
@@ -37,8 +39,9 @@ class ProgramBuilder {
   ProgramBuilder& operator=(ProgramBuilder&&) noexcept;
 
   // Definitions, in order. A source with the name and context of one added
-  // before is skipped (Radiance loads a file once per context).
-  void addSource(Source source);
+  // before is skipped (Radiance loads a file once per context) unless
+  // once_per_context is false (rcalc's -e and -f, read as often as given).
+  void addSource(Source source, bool once_per_context = true);
   // A global name every Context supplies (Dx, Px, ...).
   HostId addHostVariable(std::string name);
   // A global function supplied per Context (Context::setHostFunction); arity
@@ -50,10 +53,13 @@ class ProgramBuilder {
   ExpressionId addExpression(std::string text, std::string context, std::string where);
   // A function a primitive names (colorpict's red/green/blue function, a data
   // type's func), looked up in `context`, which must take `arity` arguments.
-  // With `fewer_allowed`, it is called as Radiance's funvalue() calls one:
-  // with `arity` values, of which a function of fewer parameters takes the
-  // first ones (a function material's brdf(x, y, z), given the direction to a
-  // light source and its solid angle).
+  // Arity kOwnArity takes a definition's own count (Radiance's colordata asks
+  // fundefined() whether its green and blue functions take one or three);
+  // Program::callee(ref).arity tells it afterwards. With `fewer_allowed`, it
+  // is called as Radiance's funvalue() calls one: with `arity` values, of
+  // which a function of fewer parameters takes the first ones (a function
+  // material's brdf(x, y, z), given the direction to a light source and its
+  // solid angle).
   FunctionRef addFunctionReference(std::string name, std::string context, int arity,
                                    std::string where, bool fewer_allowed = false);
 

@@ -102,7 +102,7 @@ TEST(CalProgram, IfIsLazyAndTrueAboveZero) {
   EXPECT_EQ(valueOf("v = if(0, 2, 3);"), 3);
   EXPECT_EQ(valueOf("v = if(-1, 2, 3);"), 3);
   // The branch not taken is not evaluated (it would be out of range).
-  EXPECT_EQ(valueOf("v = if(1, 2, select(5, 1));"), 2);
+  EXPECT_EQ(valueOf("v = if(1, 2, arg(2));"), 2);
   EXPECT_EQ(valueOf("fact(n) = if(n - .5, n * fact(n - 1), 1); v = fact(5);"), 120);
 }
 
@@ -112,7 +112,7 @@ TEST(CalProgram, SelectRoundsAndCounts) {
   EXPECT_EQ(valueOf("v = select(2.6, 7, 8, 9);"), 9);
   EXPECT_EQ(valueOf("v = select(1.4, 7, 8, 9);"), 7);
   EXPECT_EQ(valueOf("v = select(-0.4, 7, 8, 9);"), 3);
-  EXPECT_EQ(valueOf("v = select(2, 7, 8, select(9, 1));"), 8);  // lazy
+  EXPECT_EQ(valueOf("v = select(2, 7, 8, arg(2));"), 8);  // lazy
   // Out of range: Radiance's domain error, 0 with a warning.
   EXPECT_EQ(warningsOf("v = select(x, 7, 8, 9); x = 4;"), (Warned{0, {"select(): domain error"}}));
   EXPECT_EQ(warningsOf("v = select(x, 7); x = -1;"), (Warned{0, {"select(): domain error"}}));
@@ -124,17 +124,30 @@ TEST(CalProgram, RadianceArithmeticWarnsAndGivesZero) {
   EXPECT_EQ(warningsOf("v = sqrt(x); x = -1;"), (Warned{0, {"sqrt(): domain error"}}));
   EXPECT_EQ(warningsOf("v = log(x); x = 0;"), (Warned{0, {"log(): range error"}}));
   EXPECT_EQ(warningsOf("v = exp(x); x = 1000;"), (Warned{0, {"exp(): range error"}}));
+  // An error inside a library function's arguments makes it fail too, as
+  // Radiance's cal_errno does (values and warnings from real rcalc).
   EXPECT_EQ(warningsOf("v = if(1, sqrt(x), 2); x = -1;"),
-            (Warned{0, {"sqrt(): domain error"}}));
+            (Warned{0, {"sqrt(): domain error", "if(): domain error"}}));
+  EXPECT_EQ(warningsOf("v = sqrt(4 + 1/x) + 1/x + sqrt(4); x = 0;"),
+            (Warned{2, {"Division by zero", "sqrt(): range error", "Division by zero"}}));
+  EXPECT_EQ(warningsOf("v = (1/x)^2; x = 0;"), (Warned{0, {"Division by zero", "Illegal power"}}));
   EXPECT_EQ(warningsOf("v = 1e300 * x; x = 1e300;"), (Warned{INFINITY, {}}));  // products are not checked
   // On numbers alone it is an error when the program is built (Radiance's
   // "bad constant expression"), unless constants are lenient (rcalc -n).
   EXPECT_EQ(errorOf("v = sqrt(-1);"), "f.cal:1:5: bad constant expression");
   EXPECT_EQ(errorOf("v = x / 0;"), "f.cal:1:7: divide by zero constant");
   EXPECT_EQ(errorOf("k : log(0);"), "f.cal:1:5: bad constant expression");
+  EXPECT_EQ(errorOf("v = select(5, 1, 2);"), "f.cal:1:5: bad constant expression");
+  EXPECT_EQ(valueOf("v = if(-1, 2, select(1, 3));"), 3);  // folded
 }
 
 TEST(CalProgram, RadianceSimplifications) {
+  // Sums and products in definitions are flattened and their numbers
+  // combined (epflatten): x/7*7 is x*1; sums start from 0 (-0 + -0 is 0).
+  EXPECT_EQ(valueOf("v = x/7*7 - x; x = 3;"), 0);
+  EXPECT_TRUE(std::isnan(valueOf("v = x*1e300*1e300; x = 0;")));
+  EXPECT_FALSE(std::signbit(valueOf("v = -x + -x; x = 0;")));
+  EXPECT_EQ(valueOf("v = x - 3 + 1; x = 0;"), -2);
   // x*0, 0/x, 0^x, x^0 and 1^x need not evaluate x (calexpr.c).
   EXPECT_EQ(valueOf("v = y * 0 + 0 / y + 0 ^ y + y ^ 0 + 1 ^ y; y = sqrt(-1 + z); z = 0;"), 2);
   EXPECT_EQ(valueOf("v = y / 4; y = 3;"), 0.75);
@@ -207,7 +220,7 @@ TEST(CalProgram, FunctionsPassedAsArguments) {
 
 TEST(CalProgram, ArgumentsAreEvaluatedWhenFirstUsed) {
   // An unused argument is never evaluated (this one would be out of range).
-  EXPECT_EQ(valueOf("f(a, b) = a; v = f(1, select(9, 1));"), 1);
+  EXPECT_EQ(valueOf("f(a, b) = a; v = f(1, arg(2));"), 1);
   EXPECT_EQ(valueOf("g(x, y) = if(x, y, 0); h(n) = g(n, 1 + h(n - 1)); v = h(3);"), 3);
   // One used several times has one value.
   EXPECT_EQ(valueOf("f(a) = a + a + a; v = f(2 * 3);"), 18);

@@ -5,13 +5,19 @@ file(GLOB RAD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM RAD_SOURCES ${RAD_TESTS})
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The toolchain's library folders (lib/ installed, and in the source tree).
+set(CAPICT_INSTALLED_LIB_DIR "${CMAKE_INSTALL_PREFIX}/share/capict/lib")
+set(CAPICT_SOURCE_LIB_DIR "${PROJECT_SOURCE_DIR}/lib")
+configure_file(library_dir.h.in ${PROJECT_BINARY_DIR}/generated/rad/library_dir.h @ONLY)
+
 add_library(rad ${RAD_SOURCES})
-target_include_directories(rad PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(rad PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(rad PUBLIC PNG::PNG OpenEXR::OpenEXR Eigen3::Eigen)
 
 add_executable(rad_test ${RAD_TESTS})
 target_link_libraries(rad_test PRIVATE rad GTest::gtest_main)
-target_compile_definitions(rad_test PRIVATE CAPICT_SHARED_DIR="${CAPICT_SHARED_DIR}")
+target_compile_definitions(rad_test PRIVATE CAPICT_SHARED_DIR="${CAPICT_SHARED_DIR}"
+                          CAPICT_RAD_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
 gtest_discover_tests(rad_test DISCOVERY_TIMEOUT 60)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/programs/CMakeLists.txt)
