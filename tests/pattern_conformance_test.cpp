@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 struct Scene {
   const char* name;
-  double rpict_within5;  // rpict -u+ against the reference (make_references.sh)
+  double rpict_within5;  // rpict -u+ against the reference (make_references.sh; the lowest of three runs)
 };
 
 void PrintTo(const Scene& s, std::ostream* os) { *os << s.name; }
@@ -67,7 +67,7 @@ TEST_P(PatternConformance, MatchesRpict) {
   EXPECT_GE(within5, s.rpict_within5 - 0.01) << text;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, PatternConformance, ::testing::Values(Scene{"functions", 0.9789}),
+INSTANTIATE_TEST_SUITE_P(Scenes, PatternConformance, ::testing::Values(Scene{"functions", 0.9781}, Scene{"data", 0.9750}),
                          [](const ::testing::TestParamInfo<Scene>& i) { return i.param.name; });
 
 }  // namespace

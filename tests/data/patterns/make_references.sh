@@ -10,9 +10,11 @@ build=${1:-../../../build}
 view="-vp 2 .2 1.8 -vd 0 1 -.35 -vh 75 -vv 65 -x 200 -y 200"
 render="-ab 0 -av .02 .02 .02 -ps 1 -pj 0 -dj 0"
 for scene in $(cat scenes.txt); do
-  oconv "$scene.rad" > "/tmp/$scene.$$.oct"
-  rpict $view $render "/tmp/$scene.$$.oct" > "${scene}_rpict.hdr"
-  rpict $view $render -u+ "/tmp/$scene.$$.oct" > "/tmp/${scene}_u.$$.hdr"
+  # The octree is made here, under a fixed name, so that the header rpict
+  # copies from it does not change from run to run.
+  oconv "$scene.rad" > "$scene.oct"
+  [ -e "${scene}_rpict.hdr" ] || rpict $view $render "$scene.oct" > "${scene}_rpict.hdr"
+  rpict $view $render -u+ "$scene.oct" > "/tmp/${scene}_u.$$.hdr"
   echo "$scene: rpict -u+ against rpict: $("$build/pcompare/pcompare" "/tmp/${scene}_u.$$.hdr" "${scene}_rpict.hdr" | head -1)"
-  rm -f "/tmp/$scene.$$.oct" "/tmp/${scene}_u.$$.hdr"
+  rm -f "$scene.oct" "/tmp/${scene}_u.$$.hdr"
 done
