@@ -272,42 +272,29 @@ struct Daylight {
     return value < 0 ? 0 : value;
   }
 
-  void checkIlluminances() {
-    if (direct_illuminance < 0) {
-      warning("Warning: direct illuminance < 0. Using 0.0");
-      direct_illuminance = 0.0;
+  // gendaylit's checks of a direct and a diffuse value ("illuminance" or
+  // "irradiance"): negative ones become 0; none at all with the sun up, or
+  // a direct one beyond the solar constant, give the error sky.
+  void checkPair(double& direct, double& diffuse, const std::string& what, double solar_constant) {
+    if (direct < 0) {
+      warning("Warning: direct " + what + " < 0. Using 0.0");
+      direct = 0.0;
     }
-    if (diffuse_illuminance < 0) {
-      warning("Warning: diffuse illuminance < 0. Using 0.0");
-      diffuse_illuminance = 0.0;
+    if (diffuse < 0) {
+      warning("Warning: diffuse " + what + " < 0. Using 0.0");
+      diffuse = 0.0;
     }
-    if (direct_illuminance + diffuse_illuminance == 0 && altitude > 0) {
-      warning("Warning: zero illuminance at sun altitude > 0, printing error sky");
+    if (direct + diffuse == 0 && altitude > 0) {
+      warning("Warning: zero " + what + " at sun altitude > 0, printing error sky");
       errorSky();
     }
-    if (direct_illuminance > kSolarConstantLux) {
-      warning("Warning: direct illuminance exceeds solar constant");
-      errorSky();
-    }
-  }
-  void checkIrradiances() {
-    if (direct_irradiance < 0) {
-      warning("Warning: direct irradiance < 0. Using 0.0");
-      direct_irradiance = 0.0;
-    }
-    if (diffuse_irradiance < 0) {
-      warning("Warning: diffuse irradiance < 0. Using 0.0");
-      diffuse_irradiance = 0.0;
-    }
-    if (direct_irradiance + diffuse_irradiance == 0 && altitude > 0) {
-      warning("Warning: zero irradiance at sun altitude > 0, printing error sky");
-      errorSky();
-    }
-    if (direct_irradiance > kSolarConstant) {
-      warning("Warning: direct irradiance exceeds solar constant");
+    if (direct > solar_constant) {
+      warning("Warning: direct " + what + " exceeds solar constant");
       errorSky();
     }
   }
+  void checkIlluminances() { checkPair(direct_illuminance, diffuse_illuminance, "illuminance", kSolarConstantLux); }
+  void checkIrradiances() { checkPair(direct_irradiance, diffuse_irradiance, "irradiance", kSolarConstant); }
   // Illuminances from irradiances through the efficacy models.
   void illuminancesFromIrradiances() {
     diffuse_illuminance = diffuse_irradiance * diffuseEfficacy();
@@ -570,8 +557,6 @@ void Daylight::print() {
   }
 }
 
-[[noreturn]] void useError(const std::string& reason) { throw UsageError("Use error - " + reason); }
-
 std::string defaultsText() {
   const solar::Site site;
   std::string text;
@@ -590,28 +575,23 @@ int outputKind(double value) {
 }
 
 void parseOptions(const std::vector<std::string>& argv, Daylight& d) {
-  for (std::size_t i = 4; i < argv.size(); ++i) {
-    const std::string& word = argv[i];
-    if (word[0] != '-' && word[0] != '+') useError("bad option");
-    const auto value = [&]() -> const std::string& {
-      if (i + 1 >= argv.size()) useError("missing value after " + word);
-      return argv[++i];
-    };
-    const auto real = [&] { return leadingReal(value()); };
-    // gendaylit knows an option by its second character alone.
-    switch (word[1]) {
+  // gendaylit knows an option by its second character alone.
+  for (OptionWords w(argv); w.next();) {
+    const std::string& word = w.word();
+    const auto real = [&] { return w.real(); };
+    switch (w.letter()) {
       case 'd':
         d.dew_point = real();
         if (d.dew_point < -40 || d.dew_point > 40) d.dew_point = 10.97353115;
         break;
       case 's':
         d.cloudy = 0;
-        d.sun = word[0] == '+';
+        d.sun = w.plus();
         break;
-      case 'y': d.year = leadingInt(value()); break;
-      case 'R': value(); break;  // read and not used
+      case 'y': d.year = w.integer(); break;
+      case 'R': w.value(); break;  // read and not used
       case 'c':
-        d.cloudy = word[0] == '+' ? 2 : 1;
+        d.cloudy = w.plus() ? 2 : 1;
         d.sun = false;
         break;
       case 'C':
@@ -630,7 +610,7 @@ void parseOptions(const std::vector<std::string>& argv, Daylight& d) {
         for (int k = 8; k < 11; ++k) d.locus[static_cast<std::size_t>(k)] = single(real());
         break;
       case 't':
-      case 'b': value(); break;  // accepted, not used by the Perez sky
+      case 'b': w.value(); break;  // accepted, not used by the Perez sky
       case 'w': d.warn = false; break;
       case 'g': d.ground_reflectance = real(); break;
       case 'a': d.site.latitude = real() * (kPi / 180); break;
@@ -676,15 +656,12 @@ GeneratorOutput gendaylit(const std::vector<std::string>& argv) {
     d.out.text = defaultsText();
     return d.out;
   }
-  if (argv.size() < 4) useError("arg count");
-  if (argv[1] == "-ang") {
-    d.altitude = leadingReal(argv[2]) * (kPi / 180);
-    d.azimuth = leadingReal(argv[3]) * (kPi / 180);
-  } else {
-    d.month = leadingInt(argv[1]);
-    if (d.month < 1 || d.month > 12) useError("bad month");
-    d.day = leadingInt(argv[2]);
-    if (d.day < 1 || d.day > 31) useError("bad day");
+  const SkyStart start = parseSkyStart(argv);
+  d.month = start.month;
+  d.day = start.day;
+  d.altitude = start.altitude;
+  d.azimuth = start.azimuth;
+  if (d.month != 0) {
     d.hour = leadingReal(argv[3]);
     if (d.hour < 0 || d.hour >= 24) useError("bad hour");
     d.solar_time_given = argv[3][0] == '+';

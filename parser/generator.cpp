@@ -4,7 +4,38 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "rad/maths.h"
+
 namespace parser {
+
+void useError(const std::string& reason) { throw UsageError("Use error - " + reason); }
+
+SkyStart parseSkyStart(const std::vector<std::string>& argv) {
+  if (argv.size() < 4) useError("arg count");
+  SkyStart start;
+  if (argv[1] == "-ang") {
+    start.altitude = leadingReal(argv[2]) * (rad::kPi / 180);
+    start.azimuth = leadingReal(argv[3]) * (rad::kPi / 180);
+    return start;
+  }
+  start.month = leadingInt(argv[1]);
+  if (start.month < 1 || start.month > 12) useError("bad month");
+  start.day = leadingInt(argv[2]);
+  if (start.day < 1 || start.day > 31) useError("bad day");
+  return start;
+}
+
+bool OptionWords::next() {
+  if (++at_ >= argv_.size()) return false;
+  option_ = at_;
+  if (word()[0] != '-' && word()[0] != '+') useError("bad option");
+  return true;
+}
+
+const std::string& OptionWords::value() {
+  if (at_ + 1 >= argv_.size()) useError("missing value after " + word());
+  return argv_[++at_];
+}
 
 void appendFormat(std::string& out, const char* format, ...) {
   std::va_list args;

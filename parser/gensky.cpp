@@ -41,8 +41,6 @@ constexpr Zone kZones[] = {
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 bool isLetter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 
-[[noreturn]] void useError(const std::string& reason) { throw UsageError("Use error - " + reason); }
-
 struct Clock {
   double hour = 0;
   bool solar = false;                // '+': local solar time
@@ -225,63 +223,54 @@ GeneratorOutput gensky(const std::vector<std::string>& argv) {
     out.text = defaultsText(sky);
     return out;
   }
-  if (argv.size() < 4) useError("arg count");
+  const SkyStart start = parseSkyStart(argv);
+  sky.month = start.month;
+  sky.day = start.day;
+  sky.altitude = start.altitude;
+  sky.azimuth = start.azimuth;
   bool zone_given = false;
-  if (argv[1] == "-ang") {
-    sky.altitude = leadingReal(argv[2]) * (kPi / 180);
-    sky.azimuth = leadingReal(argv[3]) * (kPi / 180);
-  } else {
-    sky.month = leadingInt(argv[1]);
-    if (sky.month < 1 || sky.month > 12) useError("bad month");
-    sky.day = leadingInt(argv[2]);
-    if (sky.day < 1 || sky.day > 31) useError("bad day");
+  if (sky.month != 0) {
     sky.clock = parseTime(argv[3]);
     if (sky.clock.meridian) {
       sky.site.meridian = *sky.clock.meridian;
       zone_given = true;
     }
   }
-  for (std::size_t i = 4; i < argv.size(); ++i) {
-    const std::string& word = argv[i];
-    if (word[0] != '-' && word[0] != '+') useError("bad option");
-    // gensky knows an option by its second character alone.
-    const auto value = [&]() -> const std::string& {
-      if (i + 1 >= argv.size()) useError("missing value after " + word);
-      return argv[++i];
-    };
-    switch (word[1]) {
+  // gensky knows an option by its second character alone.
+  for (OptionWords w(argv); w.next();) {
+    switch (w.letter()) {
       case 's':
         sky.type = SkyType::clear;
-        sky.sun = word[0] == '+';
+        sky.sun = w.plus();
         break;
       case 'i':
         sky.type = SkyType::intermediate;
-        sky.sun = word[0] == '+';
+        sky.sun = w.plus();
         break;
       case 'c': sky.type = SkyType::overcast; break;
       case 'u': sky.type = SkyType::uniform; break;
-      case 'y': sky.year = leadingInt(value()); break;
+      case 'y': sky.year = w.integer(); break;
       case 'r':
       case 'R':
-        sky.solar_given = word[1] == 'R' ? -1 : 1;
-        sky.solar = leadingReal(value());
+        sky.solar_given = w.letter() == 'R' ? -1 : 1;
+        sky.solar = w.real();
         break;
       case 'b':
       case 'B':
-        sky.zenith_given = word[1] == 'B' ? -1 : 1;
-        sky.zenith = leadingReal(value());
+        sky.zenith_given = w.letter() == 'B' ? -1 : 1;
+        sky.zenith = w.real();
         break;
-      case 't': sky.turbidity = leadingReal(value()); break;
-      case 'g': sky.ground_reflectance = leadingReal(value()); break;
-      case 'a': sky.site.latitude = leadingReal(value()) * (kPi / 180); break;
-      case 'o': sky.site.longitude = leadingReal(value()) * (kPi / 180); break;
+      case 't': sky.turbidity = w.real(); break;
+      case 'g': sky.ground_reflectance = w.real(); break;
+      case 'a': sky.site.latitude = w.real() * (kPi / 180); break;
+      case 'o': sky.site.longitude = w.real() * (kPi / 180); break;
       case 'm':
         if (zone_given)
-          ++i;  // the time zone wins
+          w.skip();  // the time zone wins
         else
-          sky.site.meridian = leadingReal(value()) * (kPi / 180);
+          sky.site.meridian = w.real() * (kPi / 180);
         break;
-      default: useError("unknown option: " + word);
+      default: useError("unknown option: " + w.word());
     }
   }
   if (sky.year != 0 && (sky.year < 1950 || sky.year > 2050))
