@@ -62,6 +62,37 @@ threads)
   # shellcheck disable=SC2086
   "$TPICT" $VIEW -x 80 -y 60 -u+ room.rad | "$GETINFO" - > other || fail "-u+"
   cmp -s one other && fail "-u+ gave the same picture as -u-"
+  # Patterns evaluate in per-thread contexts: still the same picture, with
+  # rand() and noise3() in them, through a mixture and a texture.
+  cat > pat.cal <<'CAL'
+grain = .6 + .3*rand(floor(Px*20) + 7*floor(Py*20)) + .1*noise3(Px*5, Py*5, Pz*5);
+bump = .1*noise3x(Px*9, Py*9, Pz*9);
+share = .5 + .5*sin(Pz*15);
+CAL
+  cat > pat.rad <<'SCENE'
+void brightfunc grain 2 grain pat.cal
+0
+0
+void texfunc bumps 4 bump 0 0 pat.cal
+0
+0
+grain plastic wall 0 0 5 .6 .6 .6 0 0
+bumps metal steel 0 0 5 .8 .8 .8 .9 .1
+void plastic red 0 0 5 .7 .1 .1 .02 .05
+void mixfunc mixed 4 red steel share pat.cal
+0
+0
+void light panel 0 0 3 20 20 20
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+mixed sphere ball 0 0 4 1.3 2 .6 .5
+SCENE
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 80 -y 60 -n 1 -ab 1 -aa 0 -ad 16 pat.rad | "$GETINFO" - > pone || fail "patterns -n 1"
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 80 -y 60 -n 2 -ab 1 -aa 0 -ad 16 pat.rad | "$GETINFO" - > ptwo || fail "patterns -n 2"
+  [ -s pone ] || fail "no picture with patterns"
+  cmp -s pone ptwo || fail "patterns: -n 1 and -n 2 differ"
   ;;
 defaults)
   "$TPICT" -defaults > d || fail "-defaults failed"
