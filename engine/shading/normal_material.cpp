@@ -97,11 +97,11 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Texturin
   double rod = hit.rod(ray);
   Vec3 normal = hit.normal_world;
   if (rod < 0 && !options_.back_faces_visible) return passThrough(ray, hit, path, sampler, split);
+  if (capture(split, ray, hit, path)) return {};
   // Patterns see the surface as it is; a back side is then turned to face
   // the ray, perturbation and all (flipsurface()).
   PatternState pattern = texture(tx, ray, hit, path);
   if (rod < 0) normal = -normal, rod = -rod, pattern.perturbation = -pattern.perturbation;
-  if (capture(split, ray, hit, path)) return {};
   // Each component's random stream at a first hit (the ray's own below it).
   Sampler spec_storage = sampler, gloss_storage = sampler, diffuse_storage = sampler, direct_storage = sampler;
   Sampler& spec_stream = componentStream(split, ComponentId::indirect_specular, sampler, spec_storage);
