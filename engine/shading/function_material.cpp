@@ -174,38 +174,27 @@ RayEngine::Result RayEngine::shadeBrtdf(const BrtdfMaterial& m, const Texturing&
   rad::Color reflected;
   rad::Color coef;
   if (color_of(m.transmission, coef)) {
-    noteCoefficient(split, ComponentId::glass_transmission, coef);
-    Path child;
-    if (computes(split, ComponentId::glass_transmission) &&
-        spawn(path, hit.t, RayKind::trans, &coef, child, transmission_stream)) {
-      routeNoise(split, ComponentId::glass_transmission, child);
-      // A texture bends the ray, except shadow and ambient rays.
-      const bool bends = textured && !(path.ancestry & (kShadowBits | kAmbientBits));
-      Vec3 dir = ray.dir_world;
-      if (bends) {
-        const Vec3 d = ray.dir_world - pattern.perturbation;
-        if (d.squaredNorm() > 0) dir = d.normalized();
-      }
-      const Result r = traceRay(continuation(ray, hit, dir), child, transmission_stream, nullptr);
-      acc.add(ComponentId::glass_transmission, mul(r.color, coef));
-      if (!bends && 1.0 > rad::brightness(h.tdiff) + rad::brightness(h.rdiff))
-        transmitted_distance = hit.t + r.distance;
+    // A texture bends the ray, except shadow and ambient rays.
+    const bool bends = textured && !(path.ancestry & (kShadowBits | kAmbientBits));
+    Vec3 dir = ray.dir_world;
+    if (bends) {
+      const Vec3 d = ray.dir_world - pattern.perturbation;
+      if (d.squaredNorm() > 0) dir = d.normalized();
     }
+    const auto r = specularChild(ComponentId::glass_transmission, RayKind::trans, coef, continuation(ray, hit, dir),
+                                 hit, path, transmission_stream, split, acc);
+    if (r && !bends && 1.0 > rad::brightness(h.tdiff) + rad::brightness(h.rdiff))
+      transmitted_distance = hit.t + r->traced.distance;
   }
   if (shadow) return {acc.total, std::min(kHuge, transmitted_distance)};
 
   if (color_of(m.reflection, coef)) {
-    noteCoefficient(split, ComponentId::glass_reflection, coef);
-    Path child;
-    if (computes(split, ComponentId::glass_reflection) &&
-        spawn(path, hit.t, RayKind::reflected, &coef, child, reflection_stream)) {
-      routeNoise(split, ComponentId::glass_reflection, child);
-      const Vec3 dir = (ray.dir_world + 2.0 * pdot * h.pnorm).normalized();
-      const Result r = traceRay(rayFrom(hit.point_world, dir), child, reflection_stream, nullptr);
-      reflected = mul(r.color, coef);
-      acc.add(ComponentId::glass_reflection, reflected);
+    const Vec3 dir = (ray.dir_world + 2.0 * pdot * h.pnorm).normalized();
+    if (const auto r = specularChild(ComponentId::glass_reflection, RayKind::reflected, coef,
+                                     rayFrom(hit.point_world, dir), hit, path, reflection_stream, split, acc)) {
+      reflected = r->added;
       reflected_distance = hit.t;
-      if (hit.flat && (!textured || (path.ancestry & kAmbientBits))) reflected_distance += r.distance;
+      if (hit.flat && (!textured || (path.ancestry & kAmbientBits))) reflected_distance += r->traced.distance;
     }
   }
   const bool wanted = computes(split, ComponentId::indirect_diffuse);

@@ -47,22 +47,16 @@ RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Texturing&
                                    0.5 * (1 - rp) * (1 - rp) * d / (1 - rp * rp * d * d));
     }
     coef = mul(coef, pattern.color);
-    noteCoefficient(split, ComponentId::glass_transmission, coef);
-    Path child;
-    if (computes(split, ComponentId::glass_transmission) &&
-        spawn(path, hit.t, RayKind::trans, &coef, child, transmission_stream)) {
-      routeNoise(split, ComponentId::glass_transmission, child);
-      // A texture bends the transmitted ray (not shadow and ambient rays).
-      const bool bends = textured && !(path.ancestry & (kShadowBits | kAmbientBits));
-      Vec3 dir = ray.dir_world;
-      if (bends) {
-        const Vec3 d = ray.dir_world + 2.0 * (1.0 - n) * pattern.perturbation;
-        if (d.squaredNorm() > 0) dir = d.normalized();
-      }
-      const Result r = traceRay(continuation(ray, hit, dir), child, transmission_stream, nullptr);
-      acc.add(ComponentId::glass_transmission, mul(r.color, coef));
-      if (!bends) transmitted_distance = hit.t + r.distance;
+    // A texture bends the transmitted ray (not shadow and ambient rays).
+    const bool bends = textured && !(path.ancestry & (kShadowBits | kAmbientBits));
+    Vec3 dir = ray.dir_world;
+    if (bends) {
+      const Vec3 d = ray.dir_world + 2.0 * (1.0 - n) * pattern.perturbation;
+      if (d.squaredNorm() > 0) dir = d.normalized();
     }
+    const auto r = specularChild(ComponentId::glass_transmission, RayKind::trans, coef, continuation(ray, hit, dir),
+                                 hit, path, transmission_stream, split, acc);
+    if (r && !bends) transmitted_distance = hit.t + r->traced.distance;
   }
   if (shadow) return {acc.total, transmitted_distance};
   rad::Color coef;
@@ -71,17 +65,12 @@ RayEngine::Result RayEngine::shadeGlass(const GlassMaterial& m, const Texturing&
     coef[i] = static_cast<float>(0.5 * rs * (1 + (1 - 2 * rs) * d) / (1 - rs * rs * d) +
                                  0.5 * rp * (1 + (1 - 2 * rp) * d) / (1 - rp * rp * d));
   }
-  noteCoefficient(split, ComponentId::glass_reflection, coef);
   rad::Color reflected;
-  Path child;
-  if (computes(split, ComponentId::glass_reflection) &&
-      spawn(path, hit.t, RayKind::reflected, &coef, child, reflection_stream)) {
-    routeNoise(split, ComponentId::glass_reflection, child);
-    const Vec3 dir = (ray.dir_world + 2.0 * pdot * normal).normalized();
-    const Result r = traceRay(rayFrom(hit.point_world, dir), child, reflection_stream, nullptr);
-    reflected = mul(r.color, coef);
-    acc.add(ComponentId::glass_reflection, reflected);
-    if (hit.flat && (!textured || (path.ancestry & kAmbientBits))) reflected_distance = hit.t + r.distance;
+  const Vec3 dir = (ray.dir_world + 2.0 * pdot * normal).normalized();
+  if (const auto r = specularChild(ComponentId::glass_reflection, RayKind::reflected, coef,
+                                   rayFrom(hit.point_world, dir), hit, path, reflection_stream, split, acc)) {
+    reflected = r->added;
+    if (hit.flat && (!textured || (path.ancestry & kAmbientBits))) reflected_distance = hit.t + r->traced.distance;
   }
   const bool mirror_like = rad::brightness(reflected) > 0.5 * rad::brightness(acc.total);
   return {acc.total, std::min(kHuge, mirror_like ? reflected_distance : transmitted_distance)};

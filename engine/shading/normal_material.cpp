@@ -130,31 +130,17 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Texturin
 // Pure specular transmission: one straight-through ray (shadow rays too).
 void RayEngine::normalSpecularTransmission(const NormalHit& n, const Path& path, Sampler& sampler,
                                            const Split* split, Accum& acc, double& distance) const {
-  rad::Color coef = scaled(n.color, n.tspec);
-  noteCoefficient(split, ComponentId::indirect_specular, coef);
-  Path child;
-  if (computes(split, ComponentId::indirect_specular) &&
-      spawn(path, n.hit.t, RayKind::trans, &coef, child, sampler)) {
-    routeNoise(split, ComponentId::indirect_specular, child);
-    const Result r = traceRay(continuation(n.ray, n.hit, n.transmitted_dir), child, sampler, nullptr);
-    acc.add(ComponentId::indirect_specular, mul(r.color, coef));
-    if (n.tspec >= 1.0 - kTiny) distance = n.hit.t + r.distance;
-  }
+  const auto r = specularChild(ComponentId::indirect_specular, RayKind::trans, scaled(n.color, n.tspec),
+                               continuation(n.ray, n.hit, n.transmitted_dir), n.hit, path, sampler, split, acc);
+  if (r && n.tspec >= 1.0 - kTiny) distance = n.hit.t + r->traced.distance;
 }
 
 // Pure specular reflection: one mirror ray.
 void RayEngine::normalSpecularReflection(const NormalHit& n, const Path& path, Sampler& sampler,
                                          const Split* split, Accum& acc) const {
-  rad::Color coef = n.specular_color;
-  noteCoefficient(split, ComponentId::indirect_specular, coef);
-  Path child;
-  if (computes(split, ComponentId::indirect_specular) &&
-      spawn(path, n.hit.t, RayKind::reflected, &coef, child, sampler)) {
-    routeNoise(split, ComponentId::indirect_specular, child);
-    const Vec3 dir = (n.v + 2.0 * n.pdot * n.normal).normalized();
-    const Result r = traceRay(rayFrom(n.hit.point_world, dir), child, sampler, nullptr);
-    acc.add(ComponentId::indirect_specular, mul(r.color, coef));
-  }
+  const Vec3 dir = (n.v + 2.0 * n.pdot * n.normal).normalized();
+  specularChild(ComponentId::indirect_specular, RayKind::reflected, n.specular_color, rayFrom(n.hit.point_world, dir),
+                n.hit, path, sampler, split, acc);
 }
 
 // Rough specular: importance-sampled rays (gaussamp, scene-format.md §4.1.1),

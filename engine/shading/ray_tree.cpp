@@ -279,6 +279,20 @@ RayEngine::Result RayEngine::escape(const Ray& ray, const Path& path, Sampler& s
   return r;
 }
 
+std::optional<RayEngine::SpecularChild> RayEngine::specularChild(ComponentId id, RayKind kind, rad::Color coef,
+                                                                 const Ray& child_ray, const SurfaceHit& hit,
+                                                                 const Path& path, Sampler& sampler,
+                                                                 const Split* split, Accum& acc) const {
+  noteCoefficient(split, id, coef);
+  Path child;
+  if (!computes(split, id) || !spawn(path, hit.t, kind, &coef, child, sampler)) return std::nullopt;
+  routeNoise(split, id, child);
+  SpecularChild out{traceRay(child_ray, child, sampler, nullptr), {}};
+  out.added = mul(out.traced.color, coef);
+  acc.add(id, out.added);
+  return out;
+}
+
 bool RayEngine::spawn(const Path& parent, double parent_t, RayKind kind, rad::Color* coef, Path& child,
                       Sampler& sampler) const {
   const double rw = coef ? std::min(1.0, maxChannel(*coef)) : 1.0;

@@ -148,6 +148,18 @@ class RayEngine {
   Result shadeBrtdf(const BrtdfMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                     const Path& path, Sampler& sampler, const Split* split) const;
 
+  // One specular child ray of component `id` at `hit` (glass's, BRTDfunc's,
+  // plastic's pure reflection and transmission): notes the coefficient and,
+  // when the split wants the component and spawn() lets the ray go, traces
+  // `child_ray` and adds its radiance times the coefficient (as spawn() left
+  // it) to `acc`; returns what it traced and what it added.
+  struct SpecularChild {
+    Result traced;
+    rad::Color added;
+  };
+  std::optional<SpecularChild> specularChild(ComponentId id, RayKind kind, rad::Color coef, const Ray& child_ray,
+                                             const SurfaceHit& hit, const Path& path, Sampler& sampler,
+                                             const Split* split, Accum& acc) const;
   // rayorigin(): the child's path; false when -lr/-lw (or roulette) stop it.
   // May scale `coef` (roulette survivors).
   bool spawn(const Path& parent, double parent_t, RayKind kind, rad::Color* coef, Path& child,
