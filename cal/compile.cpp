@@ -162,6 +162,8 @@ std::string plural(int n, const char* word) {
 }
 
 constexpr std::string_view kPiName = "PI";
+// The deepest operand stack of straight-line code (evaluate.cpp's buffer).
+constexpr int kLinearStack = 32;
 constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
@@ -198,6 +200,15 @@ class Linker {
     checkRecursion();
     computeConstants();
     foldConstantCalls();
+    fuse();
+    linearize();
+    // An expression that only names a variable (rcalc's cond, pcomb's ro)
+    // evaluates it directly.
+    for (auto& e : p_.expressions_) {
+      if (e.definition < 0) continue;
+      const Program::Node& body = p_.nodes_[p_.defs_[e.definition].body];
+      if (body.op == Op::variable) e.definition = body.target;
+    }
   }
 
  private:
@@ -916,6 +927,144 @@ class Linker {
       node.value = *v;
       node.count = 0;
     }
+  }
+
+  // Sums and products with a number, and host calls of a number, become
+  // one node (fewer evaluation steps; the same arithmetic).
+  void fuse() {
+    for (Program::Node& node : p_.nodes_) {
+      if (node.op != Op::add && node.op != Op::mul && node.op != Op::host_call) continue;
+      if (node.op == Op::host_call) {
+        if (node.count == 1 && isNumber(p_.kids_[node.first])) {
+          node.op = Op::host_call_number;
+          node.value = p_.nodes_[p_.kids_[node.first]].value;
+          node.count = 0;
+        }
+        continue;
+      }
+      int32_t* k = p_.kids_.data() + node.first;
+      const bool left = isNumber(k[0]);
+      const bool right = isNumber(k[1]);
+      if (left == right) continue;  // both numbers cannot be: they were folded
+      node.value = p_.nodes_[left ? k[0] : k[1]].value;
+      if (left) std::swap(k[0], k[1]);
+      node.count = 1;
+      node.op = node.op == Op::add ? Op::add_number : Op::mul_number;
+    }
+  }
+
+  // Whether a node can be part of straight-line code: what evaluates all
+  // its operands in order (not if(), select(), user calls, or a division,
+  // whose dividend Radiance skips for a zero divisor).
+  static bool linearizable(Op op) {
+    switch (op) {
+      case Op::number: case Op::host: case Op::param: case Op::variable:
+      case Op::add: case Op::sub: case Op::mul: case Op::negate:
+      case Op::add_number: case Op::mul_number: case Op::pow:
+      case Op::host_call: case Op::host_call_number: case Op::host_arg:
+        return true;
+      default:
+        return isPure(op) && op >= Op::min;  // the built-ins that take every argument
+    }
+  }
+
+  // The instructions of node n's subtree; returns the stack depth it needs.
+  int emit(int32_t n, std::vector<Instruction>& out) {
+    const Program::Node node = p_.nodes_[n];
+    const auto kid = [&](int32_t i) { return p_.kids_[node.first + i]; };
+    Instruction in;
+    in.node = n;
+    if (!linearizable(node.op)) {
+      in.code = Code::push_eval;
+      in.a = n;
+      out.push_back(in);
+      return 1;
+    }
+    switch (node.op) {
+      case Op::number: in.code = Code::push_number; in.value = node.value; out.push_back(in); return 1;
+      case Op::host: in.code = Code::push_host; in.a = node.target; out.push_back(in); return 1;
+      case Op::param: in.code = Code::push_param; in.a = node.target; out.push_back(in); return 1;
+      case Op::variable: in.code = Code::push_variable; in.a = node.target; out.push_back(in); return 1;
+      case Op::host_call_number:
+        in.code = Code::host_call_number;
+        in.a = node.target;
+        in.value = node.value;
+        out.push_back(in);
+        return 1;
+      case Op::negate:
+      case Op::add_number:
+      case Op::mul_number: {
+        const int depth = emit(kid(0), out);
+        in.code = node.op == Op::negate ? Code::negate : node.op == Op::add_number ? Code::add_number : Code::mul_number;
+        in.value = node.value;
+        out.push_back(in);
+        return depth;
+      }
+      case Op::add:
+      case Op::sub:
+      case Op::mul: {
+        const int d0 = emit(kid(0), out);
+        const int d1 = emit(kid(1), out);
+        in.code = node.op == Op::add ? Code::add : node.op == Op::sub ? Code::sub : Code::mul;
+        out.push_back(in);
+        return std::max(d0, 1 + d1);
+      }
+      default: break;
+    }
+    // A library function, power, host call or arg(): the error state is
+    // cleared before its arguments, as in the tree.
+    Instruction clear;
+    clear.code = Code::clear_error;
+    clear.node = n;
+    out.push_back(clear);
+    int depth = 0;
+    for (int32_t i = 0; i < node.count; ++i) depth = std::max(depth, i + emit(kid(i), out));
+    in.count = node.count;
+    in.a = node.target;
+    in.op = node.op;
+    in.code = node.op == Op::pow        ? Code::pow
+              : node.op == Op::host_call ? Code::host_call
+              : node.op == Op::host_arg  ? Code::host_arg
+                                         : Code::library;
+    out.push_back(in);
+    return std::max(depth, 1);
+  }
+
+  // Subtrees of more than a few linearizable nodes become straight-line
+  // code, evaluated without recursion (the tree is kept for the rest).
+  void linearize() {
+    std::vector<uint8_t> done(p_.nodes_.size(), 0);
+    for (const Program::Definition& def : p_.defs_) linearizeFrom(def.body, done);
+  }
+
+  void linearizeFrom(int32_t n, std::vector<uint8_t>& done) {
+    if (n < 0 || done[n] != 0) return;
+    done[n] = 1;
+    Program::Node& node = p_.nodes_[n];
+    if (linearizable(node.op) && node.count > 0) {
+      std::vector<Instruction> code;
+      const int depth = emit(n, code);
+      if (code.size() >= 3 && depth <= kLinearStack) {
+        // The subtrees left to the tree (push_eval) may hold more code.
+        for (const Instruction& i : code) {
+          if (i.code == Code::push_eval) linearizeKids(i.a, done);
+        }
+        node.op = Op::linear;
+        node.first = static_cast<int32_t>(p_.code_.size());
+        node.count = static_cast<int32_t>(code.size());
+        p_.code_.insert(p_.code_.end(), code.begin(), code.end());
+        return;
+      }
+    }
+    linearizeKids(n, done);
+  }
+
+  void linearizeKids(int32_t n, std::vector<uint8_t>& done) {
+    if (n < 0) return;
+    done[n] = 1;
+    const Program::Node node = p_.nodes_[n];
+    if (node.op == Op::linear || node.op == Op::number || node.op == Op::host_call_number) return;
+    for (int32_t i = 0; i < node.count; ++i) linearizeFrom(p_.kids_[node.first + i], done);
   }
 
   Program& p_;

@@ -14,12 +14,16 @@
 
 namespace cal {
 
+using Code = cal::Code;
+
 namespace {
 constexpr uint64_t kAlways = std::numeric_limits<uint64_t>::max();
 
 // The argument counts of built-in and host calls evaluated into a buffer on
 // the stack; longer lists use the heap.
 constexpr int kInlineArgs = 8;
+// The operand stack of straight-line code (compile.cpp never needs more).
+constexpr int kLinearStack = 32;
 }  // namespace
 
 Context::Context(const Program& program, int max_depth)
@@ -38,18 +42,9 @@ Context::Context(const Program& program, int max_depth)
   }
 }
 
-void Context::set(HostId id, double value) {
-  host_.at(static_cast<size_t>(id.index)) = value;
-  ++epoch_;
-}
-
-void Context::setHosts(std::span<const double> values) {
-  if (values.size() != host_.size()) {
-    throw std::invalid_argument("cal: " + std::to_string(values.size()) + " host values for " +
-                                std::to_string(host_.size()) + " host variables");
-  }
-  std::copy(values.begin(), values.end(), host_.begin());
-  ++epoch_;
+void Context::badHostCount(size_t given) const {
+  throw std::invalid_argument("cal: " + std::to_string(given) + " host values for " + std::to_string(host_.size()) +
+                              " host variables");
 }
 
 void Context::setArguments(std::span<const double> args) {
@@ -212,6 +207,95 @@ class Evaluator {
     return finishLibrary(applyLibrary(op, a, node.count), op);
   }
 
+  // A host function of one argument (pcomb's ri(n), Radiance's arg-like
+  // functions): no argument buffer.
+  __attribute__((noinline)) double hostCallOne(int32_t n, int32_t frame) {
+    const Program::Node& node = nodes_[n];
+    clearError();
+    const double a = eval(kids_[node.first], frame);
+    const double v = hostCall(node.target, n, std::span<const double>(&a, 1));
+    return finishLibrary(v, Program::Op::host_call, node.target);
+  }
+
+  // Straight-line code (compile.cpp, Linker::linearize): the same
+  // operations as the tree it replaces, in the same order.
+  __attribute__((noinline)) double runLinear(const Program::Node& node, int32_t frame) {
+    double stack[kLinearStack];
+    int top = -1;  // index of the top value
+    const Instruction* code = program_.code().data() + node.first;
+    const Instruction* const end = code + node.count;
+    for (; code != end; ++code) {
+      const Instruction& in = *code;
+      switch (in.code) {
+        case Code::push_number: stack[++top] = in.value; break;
+        case Code::push_host: stack[++top] = context_.host_[in.a]; break;
+        case Code::push_param: {
+          const double v = argument(frame, in.a);
+          stack[++top] = v;
+          break;
+        }
+        case Code::push_variable: {
+          const double v = variable(in.a);
+          stack[++top] = v;
+          break;
+        }
+        case Code::push_eval: {
+          const double v = eval(in.a, frame);
+          stack[++top] = v;
+          break;
+        }
+        case Code::add:
+          stack[top - 1] = (0.0 + stack[top - 1]) + stack[top];
+          --top;
+          break;
+        case Code::sub:
+          stack[top - 1] -= stack[top];
+          --top;
+          break;
+        case Code::mul:
+          stack[top - 1] *= stack[top];
+          --top;
+          break;
+        case Code::negate: stack[top] = -stack[top]; break;
+        case Code::add_number: stack[top] = (0.0 + stack[top]) + in.value; break;
+        case Code::mul_number: stack[top] *= in.value; break;
+        case Code::clear_error: clearError(); break;
+        case Code::pow: {
+          const double v = std::pow(stack[top - 1], stack[top]);
+          --top;
+          stack[top] = context_.error_ == 0 && std::isfinite(v) ? v : warn(Warning::illegal_power, "");
+          break;
+        }
+        case Code::library: {
+          top -= in.count - 1;
+          stack[top] = finishLibrary(applyLibrary(in.op, stack + top, in.count), in.op);
+          break;
+        }
+        case Code::host_call: {
+          top -= in.count - 1;
+          const double v = hostCall(in.a, in.node, std::span<const double>(stack + top, in.count));
+          stack[top] = finishLibrary(v, Program::Op::host_call, in.a);
+          break;
+        }
+        case Code::host_call_number: {
+          clearError();
+          const double v = hostCall(in.a, in.node, std::span<const double>(&in.value, 1));
+          stack[++top] = finishLibrary(v, Program::Op::host_call, in.a);
+          break;
+        }
+        case Code::host_arg: stack[top] = finishLibrary(hostArgument(in.node, stack[top]), Program::Op::host_arg); break;
+      }
+    }
+    return stack[0];
+  }
+
+  __attribute__((noinline)) double hostCallNumber(int32_t n) {
+    const Program::Node& node = nodes_[n];
+    clearError();
+    const double v = hostCall(node.target, n, std::span<const double>(&node.value, 1));
+    return finishLibrary(v, Program::Op::host_call, node.target);
+  }
+
   // A call of a function parameter: its value is the id of the function the
   // caller passed (compile.cpp), a definition or a built-in, whose argument
   // count the compiler has checked.
@@ -310,24 +394,19 @@ class Evaluator {
     program_.fail(n, program_.message(nodes_[n].target));
   }
 
-  // Counts the levels of nesting, throwing beyond the context's bound.
-  class DepthGuard {
-   public:
-    DepthGuard(Evaluator& e, int32_t n) : context_(e.context_) {
-      if (++context_.depth_ > context_.max_depth_) e.failDepth(n);
-    }
-    ~DepthGuard() { --context_.depth_; }
-    DepthGuard(const DepthGuard&) = delete;
-    DepthGuard& operator=(const DepthGuard&) = delete;
-
-   private:
-    Context& context_;
-  };
-
-  // One level of the walk; the common cases are in this one function (no
-  // helpers per child) so that each level costs one stack frame.
+  // One level of the walk: counts the levels of nesting, throwing beyond
+  // the context's bound (after a throw the count is reset by the next
+  // top-level evaluation, so no cleanup is needed on the way out).
   double eval(int32_t n, int32_t frame) {
-    const DepthGuard guard(*this, n);
+    if (++context_.depth_ > context_.max_depth_) failDepth(n);
+    const double v = evalNode(n, frame);
+    --context_.depth_;
+    return v;
+  }
+
+  // The common cases are in this one function (no helpers per child) so
+  // that each level costs one stack frame.
+  __attribute__((always_inline)) double evalNode(int32_t n, int32_t frame) {
     const Program::Node& node = nodes_[n];
     const int32_t* k = kids_.data() + node.first;
     using Op = Program::Op;
@@ -341,6 +420,10 @@ class Evaluator {
       }
       case Op::sub: return eval(k[0], frame) - eval(k[1], frame);
       case Op::mul: return eval(k[0], frame) * eval(k[1], frame);
+      case Op::add_number: return (0.0 + eval(k[0], frame)) + node.value;
+      case Op::mul_number: return eval(k[0], frame) * node.value;
+      case Op::host_call_number: return hostCallNumber(n);
+      case Op::linear: return runLinear(node, frame);
       case Op::div: {
         // Radiance evaluates the divisor first, and not the dividend of 0.
         const double d = eval(k[1], frame);
@@ -397,6 +480,8 @@ class Evaluator {
         return finishLibrary(applyLibrary(node.op, &x, 1), node.op);
       }
       case Op::host_call:
+        if (node.count == 1) return hostCallOne(n, frame);
+        return eagerCall(n, frame, node.op);
       case Op::min:
       case Op::max:
       case Op::atan2:

@@ -18,10 +18,44 @@ enum class Op : uint8_t {
   channel,         // $N: an input column, from the host
   host_call,       // a call of a function the host supplies
   invalid,         // an undefined name or a wrong call, reported if reachable
+  // Fused forms made after linking (Linker::fuse): one operand is the node's
+  // value instead of a child.
+  add_number,        // child + value (a sum, from 0 as Radiance's)
+  mul_number,        // child * value
+  host_call_number,  // a host function of one argument, the value
+  linear,            // a subtree compiled to straight-line code (Program::code)
   choose, select,  // choose is if(); both evaluate only the branch taken
   min, max,
   rand, floor, ceil, sqrt, exp, log, log10, sin, cos, tan, asin, acos, atan, atan2,
   erf, erfc, noise3, noise3x, noise3y, noise3z, fnoise3
+};
+
+// One instruction of the straight-line code of an Op::linear node: operands
+// on a small stack, evaluated in the tree's order (so errors and warnings
+// come as from the tree).
+enum class Code : uint8_t {
+  push_number,   // value
+  push_host,     // host variable a
+  push_param,    // parameter a of the current call
+  push_variable, // definition a
+  push_eval,     // node a, evaluated as a tree
+  add, sub, mul, negate,
+  add_number, mul_number,  // top (+ or *) value
+  clear_error,   // a library function or power begins
+  pow,
+  library,       // built-in Op a on the top `count` values (value holds count)
+  host_call,     // host function a on the top `count` values
+  host_call_number,  // host function a of value
+  host_arg,      // arg(top)
+};
+
+struct Instruction {
+  Code code = Code::push_number;
+  Op op = Op::number;  // library: the built-in
+  int32_t a = 0;
+  int32_t count = 0;
+  int32_t node = 0;    // the tree node it comes from (for error places)
+  double value = 0;
 };
 
 // An operation whose value depends on its operands' values alone.

@@ -155,6 +155,8 @@ class Program {
   int32_t expressionDefinition(ExpressionId e) const { return expressions_.at(e.index).definition; }
   const Callee& callee(FunctionRef f) const { return function_refs_.at(f.index).callee; }
   const std::string& message(int32_t i) const { return messages_[i]; }
+  // The straight-line code of the Op::linear nodes (node.first, node.count).
+  const std::vector<Instruction>& code() const { return code_; }
   // Throws a CalError at a node's place.
   [[noreturn]] void fail(int32_t node, const std::string& reason) const;
 
@@ -187,6 +189,7 @@ class Program {
   std::vector<Reference> function_refs_;
   std::vector<Output> outputs_;
   std::vector<std::string> messages_;  // of Op::invalid nodes
+  std::vector<Instruction> code_;
 };
 
 // The bound on nested evaluation (each operator, call and variable is one
@@ -204,12 +207,20 @@ class Context {
  public:
   explicit Context(const Program& program, int max_depth = kDefaultMaxDepth);
 
-  // Sets a host variable (0 until set); starts a new evaluation epoch.
-  void set(HostId id, double value);
+  // Sets a host variable (0 until set; the id must be this program's);
+  // starts a new evaluation epoch.
+  void set(HostId id, double value) {
+    host_[static_cast<size_t>(id.index)] = value;
+    ++epoch_;
+  }
   double get(HostId id) const { return host_.at(static_cast<size_t>(id.index)); }
   // Sets every host variable at once (values[i] for HostId i; there must be
   // hostCount() of them, else std::invalid_argument); one new epoch.
-  void setHosts(std::span<const double> values);
+  void setHosts(std::span<const double> values) {
+    if (values.size() != host_.size()) badHostCount(values.size());
+    for (size_t i = 0; i < values.size(); ++i) host_[i] = values[i];
+    ++epoch_;
+  }
   // Sets the host arguments; starts a new evaluation epoch.
   void setArguments(std::span<const double> args);
 
@@ -237,6 +248,7 @@ class Context {
 
  private:
   friend class Evaluator;
+  [[noreturn]] void badHostCount(size_t given) const;
 
   const Program* program_;
   int max_depth_;

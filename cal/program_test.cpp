@@ -244,10 +244,10 @@ TEST(CalProgram, HostVariablesAndArgumentsStartNewEpochs) {
 TEST(CalProgram, PureOperationsOnNumbersAreFolded) {
   const Program p = compileOne("v = sin(PI / 4) * 2 + rand(3) - rand(3) + x; x = 1;");
   const Program::Node& root = p.nodes()[p.definitions()[p.variable("v").index].body];
-  EXPECT_EQ(root.op, Program::Op::add);  // (folded number) + x
-  const Program::Node& left = p.nodes()[p.kids()[root.first]];
-  EXPECT_EQ(left.op, Program::Op::number);
-  EXPECT_DOUBLE_EQ(left.value, std::sqrt(2.0));
+  // (folded number) + x, fused into one node holding the number.
+  EXPECT_EQ(root.op, Program::Op::add_number);
+  EXPECT_DOUBLE_EQ(root.value, std::sqrt(2.0));
+  EXPECT_EQ(p.nodes()[p.kids()[root.first]].op, Program::Op::variable);
   Context c(p);
   EXPECT_DOUBLE_EQ(evaluate(p, c, p.variable("v")), std::sqrt(2.0) + 1);
 }
@@ -269,9 +269,9 @@ TEST(CalProgram, HostVariablesAcrossFiles) {
 TEST(CalProgram, ConstantFunctionsOfNumbersAreFolded) {
   const Program p = compileOne("cf(x) : x * 2; v = cf(cf(3)) + cf(y); y = 1; h(x) : x + Px;", {"Px"});
   const Program::Node& root = p.nodes()[p.definitions()[p.variable("v").index].body];
-  EXPECT_EQ(p.nodes()[p.kids()[root.first]].op, Program::Op::number);
-  EXPECT_EQ(p.nodes()[p.kids()[root.first]].value, 12);
-  EXPECT_EQ(p.nodes()[p.kids()[root.first + 1]].op, Program::Op::call);
+  EXPECT_EQ(root.op, Program::Op::add_number);  // cf(cf(3)) is the number 12
+  EXPECT_EQ(root.value, 12);
+  EXPECT_EQ(p.nodes()[p.kids()[root.first]].op, Program::Op::call);
   Context c(p);
   EXPECT_EQ(evaluate(p, c, p.variable("v")), 14);
   const Program q = compileOne("h(x) : x + Px; v = h(1);", {"Px"});  // reads the host: not folded
