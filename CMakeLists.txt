@@ -41,6 +41,7 @@ add_subdirectory(engine)
 add_subdirectory(pfilt)
 add_subdirectory(pcompare)
 add_subdirectory(rcalc)
+add_subdirectory(pcomb)
 add_subdirectory(tests)
 
 # The toolchain's library (function files such as rayinit.cal), found by the
