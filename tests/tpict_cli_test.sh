@@ -62,6 +62,37 @@ threads)
   # shellcheck disable=SC2086
   "$TPICT" $VIEW -x 80 -y 60 -u+ room.rad | "$GETINFO" - > other || fail "-u+"
   cmp -s one other && fail "-u+ gave the same picture as -u-"
+  # Patterns evaluate in per-thread contexts: still the same picture, with
+  # rand() and noise3() in them, through a mixture and a texture.
+  cat > pat.cal <<'CAL'
+grain = .6 + .3*rand(floor(Px*20) + 7*floor(Py*20)) + .1*noise3(Px*5, Py*5, Pz*5);
+bump = .1*noise3x(Px*9, Py*9, Pz*9);
+share = .5 + .5*sin(Pz*15);
+CAL
+  cat > pat.rad <<'SCENE'
+void brightfunc grain 2 grain pat.cal
+0
+0
+void texfunc bumps 4 bump 0 0 pat.cal
+0
+0
+grain plastic wall 0 0 5 .6 .6 .6 0 0
+bumps metal steel 0 0 5 .8 .8 .8 .9 .1
+void plastic red 0 0 5 .7 .1 .1 .02 .05
+void mixfunc mixed 4 red steel share pat.cal
+0
+0
+void light panel 0 0 3 20 20 20
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+mixed sphere ball 0 0 4 1.3 2 .6 .5
+SCENE
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 80 -y 60 -n 1 -ab 1 -aa 0 -ad 16 pat.rad | "$GETINFO" - > pone || fail "patterns -n 1"
+  # shellcheck disable=SC2086
+  "$TPICT" $VIEW -x 80 -y 60 -n 2 -ab 1 -aa 0 -ad 16 pat.rad | "$GETINFO" - > ptwo || fail "patterns -n 2"
+  [ -s pone ] || fail "no picture with patterns"
+  cmp -s pone ptwo || fail "patterns: -n 1 and -n 2 differ"
   ;;
 defaults)
   "$TPICT" -defaults > d || fail "-defaults failed"
@@ -86,8 +117,13 @@ errors)
   expect_fail_with 2 "tpict: missing.rad: cannot open file: No such file or directory" "$TPICT" missing.rad
   printf 'void plastic p 0 0 4 1 1 1 0\n' > bad.rad
   expect_fail_with 1 "tpict: bad.rad:1: plastic 'p': expected 5 real arguments, got 4" "$TPICT" bad.rad
-  printf 'void brightfunc b 2 x x.cal 0 0\nb plastic p 0 0 5 1 1 1 0 0\np sphere s 0 0 4 0 0 0 1\n' > unsup.rad
+  printf 'void plastic p 0 0 5 1 1 1 0 0\nvoid antimatter a 1 p 0 0\na sphere s 0 0 4 0 0 0 1\n' > unsup.rad
   expect_fail_with 1 "not supported yet" "$TPICT" unsup.rad
+  # A function file the scene names is looked for when the scene is loaded.
+  printf 'void brightfunc b 2 x x.cal 0 0\nb plastic p 0 0 5 1 1 1 0 0\np sphere s 0 0 4 0 0 0 1\n' > nofile.rad
+  expect_fail_with 1 "tpict: nofile.rad:1: brightfunc 'b': cannot find function file \"x.cal\"" "$TPICT" nofile.rad
+  printf 'void brightfunc b 2 y+ . 0 0\nb plastic p 0 0 5 1 1 1 0 0\np sphere s 0 0 4 0 0 0 1\n' > syntax.rad
+  expect_fail_with 1 "tpict: syntax.rad:1: brightfunc 'b'" "$TPICT" syntax.rad
   expect_fail_with 1 "illegal horizontal view size" "$TPICT" -vh 200 room.rad
   # Ambient files: one that cannot be created is a system error, one that is
   # not an ambient file bad input.
