@@ -20,6 +20,7 @@
 #include <string>
 
 #include "rad/test_support.h"
+#include "tests/conformance_support.h"
 
 namespace {
 
@@ -34,11 +35,6 @@ struct Scene {
 
 void PrintTo(const Scene& s, std::ostream* os) { *os << s.name; }
 
-double field(const std::string& text, const std::string& key) {
-  const auto at = text.find(key + "=");
-  if (at == std::string::npos) return -1;
-  return std::atof(text.c_str() + at + key.size() + 1);
-}
 
 class AmbientConformance : public ::testing::TestWithParam<Scene> {};
 
@@ -59,16 +55,11 @@ TEST_P(AmbientConformance, MatchesConverged) {
 
   const std::string compare =
       std::string("'") + PCOMPARE_PATH + "' -reduce 64 -tol 0.1 '" + out.string() + "' '" + ref.string() + "'";
-  std::string text;
-  if (FILE* p = ::popen(compare.c_str(), "r")) {
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, p)) text += buf;
-    ::pclose(p);
-  }
+  const std::string text = conformance::commandOutput(compare);
   fs::remove(out);
-  const double mean_ratio = field(text, "mean_ratio");
-  const double within = field(text, "within0.1");
-  const double rmse = field(text, "rel_rmse");
+  const double mean_ratio = conformance::field(text, "mean_ratio");
+  const double within = conformance::field(text, "within0.1");
+  const double rmse = conformance::field(text, "rel_rmse");
   ASSERT_GT(mean_ratio, 0) << compare << "\n" << text;
   std::printf("%s: mean_ratio=%.4f within10=%.4f (pass >= %.3f) rel_rmse=%.4f (pass <= %.4f)\n", s.name,
               mean_ratio, within, s.rpict_within - 0.05, rmse, 1.5 * s.rpict_rmse);

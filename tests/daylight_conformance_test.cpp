@@ -16,6 +16,8 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/conformance_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -28,11 +30,6 @@ struct Sky {
 
 void PrintTo(const Sky& s, std::ostream* os) { *os << s.name; }
 
-double field(const std::string& text, const std::string& key) {
-  const auto at = text.find(key + "=");
-  if (at == std::string::npos) return -1;
-  return std::atof(text.c_str() + at + key.size() + 1);
-}
 
 class DaylightConformance : public ::testing::TestWithParam<Sky> {};
 
@@ -48,16 +45,11 @@ TEST_P(DaylightConformance, MatchesConverged) {
   ASSERT_EQ(std::system(render.c_str()), 0) << render;
   const std::string compare = std::string("'") + PCOMPARE_PATH + "' -reduce 32 -tol 0.1 '" + out.string() + "' '" +
                               (data / (std::string(s.name) + "_converged.hdr")).string() + "'";
-  std::string text;
-  if (FILE* p = ::popen(compare.c_str(), "r")) {
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, p)) text += buf;
-    ::pclose(p);
-  }
+  const std::string text = conformance::commandOutput(compare);
   fs::remove(out);
-  const double mean_ratio = field(text, "mean_ratio");
-  const double within = field(text, "within0.1");
-  const double rmse = field(text, "rel_rmse");
+  const double mean_ratio = conformance::field(text, "mean_ratio");
+  const double within = conformance::field(text, "within0.1");
+  const double rmse = conformance::field(text, "rel_rmse");
   ASSERT_GT(mean_ratio, 0) << compare << "\n" << text;
   std::printf("%s: mean_ratio=%.4f within10=%.4f (pass >= %.3f) rel_rmse=%.4f (pass <= %.4f)\n", s.name, mean_ratio,
               within, s.rpict_within - 0.05, rmse, 1.5 * s.rpict_rmse);

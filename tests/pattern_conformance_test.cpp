@@ -15,6 +15,8 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/conformance_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -26,21 +28,7 @@ struct Scene {
 
 void PrintTo(const Scene& s, std::ostream* os) { *os << s.name; }
 
-double field(const std::string& text, const std::string& key) {
-  const auto at = text.find(key + "=");
-  if (at == std::string::npos) return -1;
-  return std::atof(text.c_str() + at + key.size() + 1);
-}
 
-std::string run(const std::string& command) {
-  std::string text;
-  if (FILE* p = ::popen(command.c_str(), "r")) {
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, p)) text += buf;
-    ::pclose(p);
-  }
-  return text;
-}
 
 class PatternConformance : public ::testing::TestWithParam<Scene> {};
 
@@ -54,11 +42,11 @@ TEST_P(PatternConformance, MatchesRpict) {
                              "' -vp 2 .2 1.8 -vd 0 1 -.35 -vh 75 -vv 65 -x 200 -y 200 -ab 0 -av .02 .02 .02"
                              " -ps 1 -pj 0 -dj 0 " + s.name + ".rad > '" + out.string() + "'";
   ASSERT_EQ(std::system(render.c_str()), 0) << render;
-  const std::string text = run(std::string("'") + PCOMPARE_PATH + "' '" + out.string() + "' '" +
+  const std::string text = conformance::commandOutput(std::string("'") + PCOMPARE_PATH + "' '" + out.string() + "' '" +
                                (data / (std::string(s.name) + "_rpict.hdr")).string() + "'");
   fs::remove(out);
-  const double mean_ratio = field(text, "mean_ratio");
-  const double within5 = field(text, "within0.05");
+  const double mean_ratio = conformance::field(text, "mean_ratio");
+  const double within5 = conformance::field(text, "within0.05");
   std::printf("%s: mean_ratio=%.4f within5=%.4f (pass >= %.4f)\n", s.name, mean_ratio, within5,
               s.rpict_within5 - 0.01);
   RecordProperty("mean_ratio", std::to_string(mean_ratio));

@@ -374,6 +374,13 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
       }
       return static_cast<std::size_t>(s.data[0]->dimensions());
     };
+    // colorpict and mixpict: the picture (4th), file (5th), u and v (6th, 7th).
+    const auto picture_source = [&] {
+      need(7);
+      s.source = Step::Source::picture;
+      s.data[0] = builder.picture(o, o.strings[3]);
+      function_file(4), expressions(5, 2);
+    };
     switch (o.type) {
       case Type::brightfunc:  // value file xf
         need(2), function_file(1), expressions(0, 1);
@@ -419,20 +426,15 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         break;
       }
       case Type::colorpict:  // rfunc gfunc bfunc picture file u v xf
-        need(7);
-        s.source = Step::Source::picture;
-        s.data[0] = builder.picture(o, o.strings[3]);
-        function_file(4), expressions(5, 2);
+        picture_source();
         for (std::size_t k = 0; k < 3; ++k) function(k, cal::kOwnArity);
         s.kind = Step::Kind::color;
         s.value_count = 3;
         s.one_takes_own_channel = true;
         break;
       case Type::mixpict:  // fore back func picture file u v xf
-        need(7);
-        s.source = Step::Source::picture;
-        s.data[0] = builder.picture(o, o.strings[3]);
-        function_file(4), expressions(5, 2), function(2, cal::kOwnArity);
+        picture_source();
+        function(2, cal::kOwnArity);
         s.kind = mix;
         break;
       case Type::brighttext:  // font textfile | font . words..; A R D fg bg [spacing]
