@@ -1,9 +1,10 @@
 #pragma once
-// Patterns, textures and mixtures (Radiance's p_func.c, t_func.c, mx_func.c
-// and raytexture()/raymixture()): what modifies a material's colour and
-// normal from hit to hit, decoded once from the scene, with every function
-// file and expression compiled into one cal::Program when the scene is
-// loaded (so undefined names and missing files are reported then, naming
+// Patterns, textures and mixtures (Radiance's p_func.c, p_data.c, t_func.c,
+// t_data.c, mx_func.c, mx_data.c, text.c and raytexture()/raymixture()):
+// what modifies a material's colour and normal from hit to hit, decoded once
+// from the scene. Every function file and expression is compiled into one
+// cal::Program, and every data file, picture and font read, when the scene
+// is loaded (so undefined names and missing files are reported then, naming
 // the object, never at the first ray).
 //
 // The chain a ray meets is Radiance's: from a surface's modifier, patterns
