@@ -88,10 +88,10 @@ RayEngine::Result RayEngine::shadeFunction(const FunctionMaterial& m, const Text
   if (path.ancestry & kShadowBits) return {rad::Color{}, hit.t};  // opaque to shadow rays, even transfunc
   double rod = hit.rod(ray);
   if (rod < 0 && !options_.back_faces_visible) return passThrough(ray, hit, path, sampler, split);
+  if (capture(split, ray, hit, path)) return {};
   PatternState pattern = texture(tx, ray, hit, path);
   SurfaceHit facing = hit;
   if (rod < 0) facing.normal_world = -hit.normal_world, rod = -rod, pattern.perturbation = -pattern.perturbation;
-  if (capture(split, ray, hit, path)) return {};
   Sampler diffuse_storage = sampler, direct_storage = sampler;
   Sampler& diffuse_stream = componentStream(split, ComponentId::indirect_diffuse, sampler, diffuse_storage);
   Sampler& direct_stream = componentStream(split, ComponentId::direct, sampler, direct_storage);
