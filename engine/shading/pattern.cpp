@@ -159,6 +159,10 @@ class Builder {
     if (!found) throw rad::IoError("cannot find function file \"rayinit.cal\" (searched " + function_path_ + ")");
     cal_.addSource({*found, readWhole(*found), ""});
     for (const char* name : kChannelNames) cal_.addHostVariable(name);
+    // rtrace's photometry functions (source.cal names them).
+    cal_.addHostFunction("source_corr", 2);
+    cal_.addHostFunction("source_theta", 1);
+    cal_.addHostFunction("source_phi", 1);
   }
   bool libraryLoaded() const { return library_loaded_; }
 
@@ -655,7 +659,74 @@ struct ThreadContext {
   std::uint64_t bound = 0;
   std::uint64_t next_token = 0;
   mutable std::uint64_t warnings = 0;
+  // What the photometry functions read: the evaluation's ray variables,
+  // the ray's own cosine and the primitive's real arguments.
+  const double* channels = nullptr;
+  double rod = 0;
+  std::span<const double> args;
 };
+
+// func.c's source_corr(v, kind): v (times A1 when there are several real
+// arguments) over the emitter's projected area seen along D: 0 none, 1 a flat
+// emitter, 2 a box of sides A2 A3 A4, 3 the same seen from nearby, 4 a
+// cylinder of diameter A2 and height A3. NaN (a compute error) for a kind it
+// does not know or missing arguments.
+double sourceCorrection(const ThreadContext& tc, std::span<const double> a) {
+  const double* c = tc.channels;
+  const auto& r = tc.args;
+  double v = a[0];
+  if (r.size() > 1) v *= r[0];
+  if (v <= 0) return 0;
+  const auto arg = [&](std::size_t i) { return r[i - 1]; };
+  switch (static_cast<int>(a[1] + .5)) {
+    case 0: return v;
+    case 1: return v / tc.rod;
+    case 2:
+      if (r.size() < 4) break;
+      return v / (std::abs(c[kDx]) * arg(3) * arg(4) + std::abs(c[kDy]) * arg(2) * arg(4) +
+                  std::abs(c[kDz]) * arg(2) * arg(3));
+    case 3: {
+      if (r.size() < 4) break;
+      const double ts = c[kTs];
+      double den = 0;
+      const std::array<std::array<std::size_t, 3>, 3> sides{{{2, 3, 4}, {3, 2, 4}, {4, 2, 3}}};
+      for (int k = 0; k < 3; ++k) {
+        const auto& [own, a1, a2] = sides[static_cast<std::size_t>(k)];
+        const double d = std::abs(c[kPx + k] - c[kDx + k] * ts) - arg(own) * .5;
+        if (d > 0) den += d * arg(a1) * arg(a2);
+      }
+      return v * ts / den;
+    }
+    case 4: {
+      if (r.size() < 3) break;
+      const double dz = std::min(c[kDz], 1.0 - 1e-6);
+      return v / (arg(2) * arg(3) * std::sqrt(1 - dz * dz) + .25 * kPi * arg(2) * arg(2) * std::abs(dz));
+    }
+    default: break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// source_theta(): the angle in degrees from the function's -z axis to -D.
+double sourceTheta(const ThreadContext& tc) {
+  const double dz = tc.channels[kDz];
+  return dz >= 1 ? 0 : dz <= -1 ? 180 : 180 / kPi * std::acos(dz);
+}
+
+// source_phi(symmetry): the azimuth of -D from +x towards +y in degrees,
+// folded for quadrilateral (90) or bilateral (180) symmetry, or whole (360).
+double sourcePhi(const ThreadContext& tc, double symmetry) {
+  double angle = 180 / kPi * std::atan2(-tc.channels[kDy], -tc.channels[kDx]);
+  if (angle < 0) angle += 360;
+  switch (static_cast<int>(symmetry + .5)) {
+    case 90:
+      if (angle >= 180) angle -= 180;
+      return angle < 90 ? angle : 180 - angle;
+    case 180: return angle < 180 ? angle : 360 - angle;
+    case 360: return angle;
+    default: return std::numeric_limits<double>::quiet_NaN();
+  }
+}
 
 ThreadContext& threadState(const cal::Program& program, std::uint64_t owner) {
   thread_local ThreadContext tc;
@@ -664,6 +735,12 @@ ThreadContext& threadState(const cal::Program& program, std::uint64_t owner) {
     tc.context->setWarnings({&tc, [](const void* data, std::string_view) {
                                ++static_cast<const ThreadContext*>(data)->warnings;
                              }});
+    tc.context->setHostFunction(program.hostFunction("source_corr"),
+                                {&tc, [](const void* d, std::span<const double> a) { return sourceCorrection(*static_cast<const ThreadContext*>(d), a); }});
+    tc.context->setHostFunction(program.hostFunction("source_theta"),
+                                {&tc, [](const void* d, std::span<const double>) { return sourceTheta(*static_cast<const ThreadContext*>(d)); }});
+    tc.context->setHostFunction(program.hostFunction("source_phi"),
+                                {&tc, [](const void* d, std::span<const double> a) { return sourcePhi(*static_cast<const ThreadContext*>(d), a[0]); }});
     tc.owner = owner;
     tc.bound = 0;
   }
@@ -726,11 +803,14 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
     default:
       break;
   }
-  cal::Context& context = threadContext(*program_, id_);
+  ThreadContext& tc = threadState(*program_, id_);
+  tc.bound = 0;
+  cal::Context& context = *tc.context;
   std::array<double, kChannelCount> c{};
   channels(at, s.transform, c);
   context.setArguments(s.args);
   context.setHosts(c);
+  tc.channels = c.data(), tc.rod = at.hit->rod(*at.ray), tc.args = s.args;
   std::array<double, rad::kMaxDataDimensions> coords{};
   for (int k = 0; k < s.expression_count; ++k) {
     coords[static_cast<std::size_t>(k)] =
