@@ -811,6 +811,9 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
   context.setArguments(s.args);
   context.setHosts(c);
   tc.channels = c.data(), tc.rod = at.hit->rod(*at.ray), tc.args = s.args;
+  // A warning on the way (a division by zero, a function's argument out of
+  // its domain) is a compute error too, as errno makes it in rpict.
+  const std::uint64_t warned = tc.warnings;
   std::array<double, rad::kMaxDataDimensions> coords{};
   for (int k = 0; k < s.expression_count; ++k) {
     coords[static_cast<std::size_t>(k)] =
@@ -821,7 +824,7 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
   switch (s.source) {
     case Step::Source::function:
       for (int k = 0; k < s.value_count; ++k) v[static_cast<std::size_t>(k)] = coords[static_cast<std::size_t>(k)];
-      return true;
+      return tc.warnings == warned;
     case Step::Source::data: {
       const std::span<const double> at_coords(coords.data(), static_cast<std::size_t>(s.expression_count));
       for (int k = 0; k < s.value_count; ++k) {
@@ -849,7 +852,7 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
       const rad::Color rgb = rad::spectrumToRgb(std::span<const float>(samples.data(), static_cast<std::size_t>(n)),
                                                 s.band_low, s.band_high);
       for (std::size_t k = 0; k < 3; ++k) v[k] = rgb[static_cast<int>(k)];
-      return true;
+      return tc.warnings == warned;
     }
     case Step::Source::spectral_data: {
       const rad::DataSet spectrum = rad::dataVector(
@@ -864,7 +867,7 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
       }
       const rad::Color rgb = rad::spectrumToRgb(values, samples.first_edge_nm, samples.last_edge_nm);
       for (std::size_t k = 0; k < 3; ++k) v[k] = rgb[static_cast<int>(k)];
-      return true;
+      return tc.warnings == warned;
     }
     default:
       return false;
@@ -877,7 +880,7 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
     v[kk] = cal::call(*program_, context, s.functions[kk], args);
     if (!std::isfinite(v[kk])) return false;
   }
-  return true;
+  return tc.warnings == warned;
 }
 
 void Patterns::applyStep(const Step& s, const PatternHit& at, PatternState& state) const {

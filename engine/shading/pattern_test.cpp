@@ -251,6 +251,15 @@ TEST(Pattern, SpectraBecomeRgbFactors) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[i] / kDiffuse, 1.0, 0.05) << i;
 }
 
+TEST(Pattern, AComputeErrorLeavesThePatternOut) {
+  const FunctionFiles files;
+  // 1/0 warns (and gives 0): rpict drops the pattern rather than use the 0.
+  const World w(litFloor("b", "void brightfunc b 2 if(Px,1/(Px-Px),.5) .\n0\n0\n"));
+  const auto e = w.engine(files.options());
+  expectColor(downAt(e, 1, 0), kDiffuse, kDiffuse, kDiffuse);
+  expectColor(downAt(e, -1, 0), .5 * kDiffuse, .5 * kDiffuse, .5 * kDiffuse);
+}
+
 TEST(Pattern, UndefinedNamesAreReportedWhenTheSceneLoads) {
   const FunctionFiles files;
   const World w(litFloor("b", "void brightfunc b 2 nosuch .\n0\n0\n"));
