@@ -177,11 +177,15 @@ through(x, y, z, w) = if(x*NxP + y*NyP + z*NzP, lobe(x, y, z), A7 * max(0, x*Dx 
 coat_r = .08 + .5 * (1 - RdotP) ^ 5;
 coat_t = .6 * RdotP * CgP;
 glow(x, y, z) = .3 * abs(x*NxP + y*NyP + z*NzP);
+up(x, y, z) = z;
+scaled(v) = A5 * v;
 )");
+  write("fm.dat", "1\n-1 1 3\n0 .5 2\n");
   write("fm.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
 void light panel 0 0 3 20 20 20
 void plasfunc pf 2 lobe fm.cal 0 6 .7 .3 .2 .1 3 20
 void metfunc mf 4 lobe fm.cal -rz 30 0 6 .8 .7 .5 .6 5 10
+void plasdata pd 4 scaled fm.dat fm.cal up 0 5 .3 .6 .4 .2 2
 void transfunc tf 2 through fm.cal 0 7 .6 .8 .6 .05 .6 .5 1
 void colorfunc tint 4 1 .8 .9 .
 0
@@ -194,6 +198,7 @@ pf sphere ball 0 0 4 1.3 2 .6 .5
 mf sphere metball 0 0 4 2.8 2.6 .5 .4
 tf polygon veil 0 0 12 .3 3 .1  1.3 3 .1  1.3 3 1.5  .3 3 1.5
 coat polygon pane 0 0 12 2.2 1.2 .1  3.4 1.2 .1  3.4 1.2 1.4  2.2 1.2 1.4
+pd sphere databall 0 0 4 3.3 2.2 1.2 .3
 )");
   for (const std::string& ambient : {std::string("-ab 0 -av .05 .05 .05"), std::string("-ab 1 -aa 0 -ad 32 -as 0")}) {
     const rad::Picture t = render("tpict", ambient, "fm.rad");

@@ -56,7 +56,8 @@ TEST_P(PatternConformance, MatchesRpict) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PatternConformance,
-                         ::testing::Values(Scene{"functions", 0.9781}, Scene{"data", 0.9750}, Scene{"materials", 1.0}),
+                         ::testing::Values(Scene{"functions", 0.9781}, Scene{"data", 0.9750}, Scene{"materials", 1.0},
+                                           Scene{"materialdata", 1.0}),
                          [](const ::testing::TestParamInfo<Scene>& i) { return i.param.name; });
 
 }  // namespace

@@ -18,10 +18,11 @@ namespace engine {
 // The tracer's components, in the order a primary ray's radiance is summed.
 // Emission and light seen through mirrors or glass are part of the
 // non-breakable ones. Function materials split as their closest kin:
-// plasfunc, metfunc and transfunc as plastic's diffuse part (their brdf is
-// evaluated towards light sources only, in `direct`; no specular rays), and
-// BRTDfunc, the coated glazing of Radiance's glaze, as glass: what it lets
-// through is glass_transmission and its reflection glass_reflection.
+// plasfunc, metfunc, transfunc and their data kinds as plastic's diffuse
+// part (their brdf is evaluated towards light sources only, in `direct`; no
+// specular rays), and BRTDfunc, the coated glazing of Radiance's glaze, as
+// glass: what it lets through is glass_transmission and its reflection
+// glass_reflection.
 enum class ComponentId : std::uint8_t {
   direct,              // light sources (virtual ones included) and emission; function materials' brdf
   mirror,              // mirror reflection

@@ -1,8 +1,8 @@
-// Function materials (Radiance's m_brdf.c): plasfunc, metfunc and transfunc
-// (m_brdf2(): diffuse light, and a specular part towards light sources only)
-// and BRTDfunc (m_brdf(): specular reflection and transmission rays whose
-// colours are expressions, diffuse light, and a directional part towards
-// light sources). Their expressions and functions are evaluated in the
+// Function materials (Radiance's m_brdf.c): plasfunc, metfunc, transfunc and
+// their data kinds (m_brdf2(): diffuse light, and a specular part towards
+// light sources only) and BRTDfunc (m_brdf(): specular reflection and
+// transmission rays whose colours are expressions, diffuse light, and a
+// directional part towards light sources). Their expressions and functions are evaluated in the
 // scene's one program, with the variables setbrdfunc() adds
 // (Patterns::MaterialScope).
 //
@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "engine/shading/shade_internal.h"
+#include "rad/data_file.h"
 
 namespace engine {
 
@@ -56,6 +57,18 @@ rad::Color sourceCoefficient(const BrdfHit& h, const Vec3& l, double omega) {
       if (std::isnan(f[i])) return out;  // compute error
     }
     b = rad::brightness(rad::Color{static_cast<float>(f[0]), static_cast<float>(f[1]), static_cast<float>(f[2])});
+  } else if (const rad::DataSet* data = h.function->data) {
+    // The data value at the coordinates the functions give, then the brdf of it.
+    std::array<double, rad::kMaxDataDimensions> at{};
+    const auto n = static_cast<std::size_t>(data->dimensions());
+    for (std::size_t i = 0; i < n; ++i) {
+      at[i] = h.scope.call(h.function->coordinates[i], given);
+      if (std::isnan(at[i])) return out;
+    }
+    const std::array<double, 5> with_value{rad::dataValue(*data, std::span<const double>(at.data(), n)), d[0], d[1],
+                                           d[2], omega};
+    f[0] = f[1] = f[2] = b = h.scope.call(h.function->brdf, with_value);
+    if (std::isnan(b)) return out;
   } else {
     f[0] = f[1] = f[2] = b = h.scope.call(h.function->brdf, given);
     if (std::isnan(b)) return out;

@@ -196,6 +196,31 @@ TEST(FunctionMaterial, AmbientTakesTheSpecularShareAndTransmission) {
   expectColor(part(c, ComponentId::indirect_diffuse), .05, .1, .4, 1e-5);
 }
 
+TEST(FunctionMaterial, PlasdataGivesItsBrdfTheDataValueAtItsFunctionsCoordinates) {
+  const FunctionFiles files;
+  files.write("angles.dat", "1\n0 1 3\n1 2 4\n");  // 1, 2, 4 at 0, .5, 1
+  files.write("f.cal", "cz(x, y, z) = z;\nspec(v, x, y, z) = v * A5;\n");
+  const std::string m = "void plasdata m 4 spec angles.dat f.cal cz\n0\n5 .5 .5 .5 .2 3\n";
+  // The sun straight above: the data's last value, 4.
+  const World above(floorOf(m));
+  const double v = kSunLight * (.4 / kPi + 4 * 3 * .2);
+  expectColor(fromAbove(above.engine(files.options())), v, v, v, 1e-5);
+  // At z = .75, interpolated between 2 and 4.
+  const World slanted(floorOf(m, {std::sqrt(1 - .75 * .75), 0, .75}));
+  const double s = kSunLight * .75 * (.4 / kPi + 3 * 3 * .2);
+  expectColor(fromAbove(slanted.engine(files.options())), s, s, s, 1e-5);
+}
+
+TEST(FunctionMaterial, MetdataInTwoDimensionsColoursItsSpecularPart) {
+  const FunctionFiles files;
+  files.write("grid.dat", "2\n0 1 2\n0 1 2\n1 2\n3 4\n");
+  // Coordinates (1, .5): between 3 and 4; the brdf is the value alone.
+  files.write("f.cal", "cx(x, y, z) = z;\ncy(x, y, z, w) = w * 0 + .5;\ng(v) = v;\n");
+  const World w(floorOf("void metdata m 5 g grid.dat f.cal cx cy\n0\n4 .8 .4 .2 .5\n"));
+  const auto v = [](double c) { return kSunLight * c * (.5 / kPi + 3.5 * .5); };
+  expectColor(fromAbove(w.engine(files.options())), v(.8), v(.4), v(.2), 1e-5);
+}
+
 TEST(FunctionMaterial, ProblemsAreReportedWhenTheSceneLoads) {
   const FunctionFiles files;
   files.write("f.cal", "five(a, b, c, d, e) = e;\n");
@@ -210,6 +235,11 @@ TEST(FunctionMaterial, ProblemsAreReportedWhenTheSceneLoads) {
   const std::string expr = error("void BRTDfunc m 10 x 0 0 0 0 0 0 0 0 .\n0\n9 0 0 0 0 0 0 0 0 0\n");
   EXPECT_NE(expr.find("BRTDfunc 'm'"), std::string::npos) << expr;
   EXPECT_NE(expr.find("undefined variable 'x'"), std::string::npos) << expr;
+  const std::string data = error("void transdata m 4 f nothere.dat f.cal x\n0\n6 .5 .5 .5 .2 .5 .5\n");
+  EXPECT_NE(data.find("cannot find data file \"nothere.dat\""), std::string::npos) << data;
+  files.write("grid.dat", "2\n0 1 2\n0 1 2\n1 2\n3 4\n");
+  const std::string coordinates = error("void plasdata m 4 f grid.dat f.cal x\n0\n4 .5 .5 .5 .2\n");
+  EXPECT_NE(coordinates.find("plasdata 'm': bad # arguments"), std::string::npos) << coordinates;
 }
 
 TEST(FunctionMaterial, IrradianceSeesThroughTransparentBrtdfOnly) {

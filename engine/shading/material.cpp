@@ -20,7 +20,7 @@ constexpr std::array kSupported{
     Type::brightfunc, Type::colorfunc, Type::texfunc, Type::mixfunc, Type::brightdata, Type::colordata,
     Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
     Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::plasfunc, Type::metfunc,
-    Type::transfunc, Type::BRTDfunc,
+    Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
 };
 
 // The colour in real arguments first .. first + 2.
@@ -46,14 +46,16 @@ std::int32_t alternateOf(const parser::Scene& scene, const parser::Object& o) {
 }
 
 // plasfunc, metfunc, transfunc: 2+ brdf funcfile [transform], 0, 4+ (6+ for
-// transfunc) red green blue rspec [trans tspec] A.. (m_brdf2's checks).
+// transfunc) red green blue rspec [trans tspec] A..; the data kinds' strings
+// are 3+n+ brdf datafile funcfile x1 .. xn [transform] (m_brdf2's checks).
 FunctionMaterial decodeFunction(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
   FunctionMaterial m;
-  m.kind = o.type == Type::metfunc     ? FunctionMaterial::Kind::metal
-           : o.type == Type::transfunc ? FunctionMaterial::Kind::trans
-                                       : FunctionMaterial::Kind::plastic;
+  m.kind = o.type == Type::metfunc || o.type == Type::metdata       ? FunctionMaterial::Kind::metal
+           : o.type == Type::transfunc || o.type == Type::transdata ? FunctionMaterial::Kind::trans
+                                                                     : FunctionMaterial::Kind::plastic;
   const bool trans = m.kind == FunctionMaterial::Kind::trans;
-  if (o.strings.size() < 2 || o.reals.size() < (trans ? 6u : 4u)) fail(scene, o, "bad # arguments");
+  const bool data = parser::typeInfo(o.type).flags & parser::kData;
+  if (o.strings.size() < (data ? 4u : 2u) || o.reals.size() < (trans ? 6u : 4u)) fail(scene, o, "bad # arguments");
   m.color = colorOf(o);
   m.specularity = o.reals[3];
   if (trans) {
@@ -61,9 +63,18 @@ FunctionMaterial decodeFunction(const parser::Scene& scene, const parser::Object
     m.trans_specular = m.transmissivity * o.reals[5];
   }
   m.args = o.reals;
-  const std::string context = functions.functionFile(o, 1);
-  m.transform = functions.transform(o, 1);
-  m.brdf = functions.function(o, 0, context, 4);
+  const std::size_t file_arg = data ? 2 : 1;
+  const std::string context = functions.functionFile(o, file_arg);
+  m.transform = functions.transform(o, file_arg);
+  if (data) {
+    m.data = functions.dataFile(o, 1);
+    const auto dimensions = static_cast<std::size_t>(m.data->dimensions());
+    if (o.strings.size() < 3 + dimensions)
+      fail(scene, o, "bad # arguments: a coordinate function for each of the data file's " +
+                         std::to_string(dimensions) + " dimensions");
+    for (std::size_t i = 0; i < dimensions; ++i) m.coordinates[i] = functions.function(o, 3 + i, context, 4);
+  }
+  m.brdf = functions.function(o, 0, context, data ? 5 : 4);
   return m;
 }
 
@@ -97,6 +108,9 @@ MaterialParams decode(const parser::Scene& scene, const parser::Object& o, Funct
     case Type::plasfunc:
     case Type::metfunc:
     case Type::transfunc:
+    case Type::plasdata:
+    case Type::metdata:
+    case Type::transdata:
       return decodeFunction(scene, o, functions);
     case Type::BRTDfunc:
       return decodeBrtdf(scene, o, functions);

@@ -12,6 +12,7 @@
 #include "engine/shading/pattern.h"
 #include "parser/scene.h"
 #include "rad/color.h"
+#include "rad/data_file.h"
 
 namespace engine {
 
@@ -56,11 +57,13 @@ struct EmitterMaterial {
   std::int32_t alternate = kNoAlternate;  // illum only
 };
 
-// plasfunc, metfunc, transfunc (Radiance's m_brdf2):
-// a diffuse part from the colour, and a specular part towards light sources
-// only, the function `brdf` of the direction to the source (x, y, z in the
-// function's coordinates) and its solid angle. No specular rays are traced:
-// the specular share of the reflectance goes with the ambient.
+// plasfunc, metfunc, transfunc and plasdata, metdata, transdata (Radiance's
+// m_brdf2): a diffuse part from the colour, and a specular part towards
+// light sources only, the function `brdf` of the direction to the source
+// (x, y, z in the function's coordinates) and its solid angle. The data kinds
+// give it first the value of their data file at coordinates that functions
+// of the same direction and solid angle compute. No specular rays are
+// traced: the specular share of the reflectance goes with the ambient.
 struct FunctionMaterial {
   enum class Kind : std::uint8_t { plastic, metal, trans };
   Kind kind = Kind::plastic;
@@ -70,7 +73,9 @@ struct FunctionMaterial {
   double trans_specular = 0;  // tspec: trans A6
   std::span<const double> args;  // every real argument, for arg(n)
   FunctionTransform transform;
-  cal::FunctionRef brdf;      // called with (x, y, z, omega)
+  cal::FunctionRef brdf;      // called with (x, y, z, omega), the data kinds' with (value, x, y, z, omega)
+  const rad::DataSet* data = nullptr;  // the data kinds' data file (Patterns owns it)
+  std::array<cal::FunctionRef, rad::kMaxDataDimensions> coordinates{};  // one per dimension, of (x, y, z, omega)
 };
 
 // BRTDfunc (Radiance's m_brdf): specular reflection and transmission rays

@@ -288,6 +288,10 @@ cal::FunctionRef FunctionCompiler::function(const parser::Object& o, std::size_t
   return builder_->function(o, arg, context, given, true);
 }
 
+const rad::DataSet* FunctionCompiler::dataFile(const parser::Object& o, std::size_t arg) {
+  return builder_->dataFile(o, o.strings[arg]);
+}
+
 bool Patterns::handles(Type t) {
   switch (t) {
     case Type::brightfunc: case Type::colorfunc: case Type::texfunc: case Type::mixfunc:

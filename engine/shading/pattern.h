@@ -94,6 +94,9 @@ class FunctionCompiler {
   // The function string argument `arg` names, called with `given` values
   // (funvalue(): a function of fewer parameters takes the first ones).
   cal::FunctionRef function(const parser::Object& o, std::size_t arg, const std::string& context, int given);
+  // The data file string argument `arg` names, read once however many use
+  // it, kept as long as the Patterns.
+  const rad::DataSet* dataFile(const parser::Object& o, std::size_t arg);
 
  private:
   friend class Patterns;
