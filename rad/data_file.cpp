@@ -1,6 +1,8 @@
 #include "rad/data_file.h"
 
+#include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "rad/byte_io.h"
 #include "rad/maths.h"
@@ -101,7 +103,15 @@ class Interpolator {
     const size_t last = data_.axes.size() - 1;
     if (vector_out_ != nullptr && axis + 1 == last) {
       const size_t step = strides_[last];
-      for (size_t k = static_cast<size_t>(data_.axes[last].count); k-- > 0;)
+      const auto n = static_cast<size_t>(data_.axes[last].count);
+      if (data_.common_exponent) {
+        for (const auto& [c, b] : {std::pair{c0, b0}, std::pair{c1, b1}})
+          if (c < -kTiny || c > kTiny)
+            for (size_t k = n; k-- > 0;)  // fused, as Radiance's build (-mfma) contracts it
+              vector_out_[k] = static_cast<float>(std::fma(c, v[b + k * step + channel_], vector_out_[k]));
+        return 0.;
+      }
+      for (size_t k = n; k-- > 0;)
         vector_out_[k] += c0 * v[b0 + k * step + channel_] + c1 * v[b1 + k * step + channel_];
       return 0.;
     }

@@ -43,6 +43,12 @@ struct DataSet {
   std::vector<DataAxis> axes;  // the first varies slowest
   int channels = 1;
   std::vector<float> values;  // points in row-major order, channels innermost
+  // Set for a hyperspectral picture (picture_data.h), whose points share an
+  // exponent: there Radiance's datavector() adds each grid point's vector to
+  // the single-precision result on its own (one fused multiply-add and a
+  // rounding per point, as its -mfma build does) and leaves out a point of
+  // negligible weight; ours does the same, to the last bit.
+  bool common_exponent = false;
 
   int dimensions() const { return static_cast<int>(axes.size()); }
 };

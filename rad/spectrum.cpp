@@ -244,7 +244,7 @@ Color specfileRgb(const DataSet& spectrum) {
                        axis.origin - .5 * step, far_end + .5 * step);
 }
 
-SpectrumSamples sampleSpectrum(const DataSet& spectrum) {
+SpectrumSamples sampleSpectrum(const DataSet& spectrum, SpectrumValues values) {
   if (spectrum.dimensions() != 1) throw FormatError("a spectrum must be one-dimensional");
   const DataAxis& axis = spectrum.axes[0];
   const double step = axis.extent / (axis.count - 1.0);
@@ -252,7 +252,8 @@ SpectrumSamples sampleSpectrum(const DataSet& spectrum) {
   for (int i = 0; i < axis.count; ++i) {
     const double wl = axis.origin + i * step;
     s.wavelengths.push_back(wl);
-    s.values.push_back(dataValue(spectrum, std::span<const double>(&wl, 1)));
+    s.values.push_back(values == SpectrumValues::points ? spectrum.values[static_cast<size_t>(i)]
+                                                        : dataValue(spectrum, std::span<const double>(&wl, 1)));
   }
   const float far_end = axis.origin + axis.extent;
   s.first_edge_nm = axis.origin - .5 * step;

@@ -40,14 +40,16 @@ Color specfileRgb(const DataSet& spectrum);
 
 // What specdata and specpict evaluate their function at: the wavelengths
 // evenly over the last axis of a one-dimensional data set (dataVector()'s
-// result), the interpolated value at each, and the outer band edges to give
-// spectrumToRgb() with the function's results.
+// result), the value at each, and the outer band edges to give
+// spectrumToRgb() with the function's results. specdata interpolates the
+// value at each wavelength (datavalue()); specpict takes the points' own.
 struct SpectrumSamples {
   std::vector<double> wavelengths;
   std::vector<double> values;
   double first_edge_nm = 0, last_edge_nm = 0;
 };
-SpectrumSamples sampleSpectrum(const DataSet& spectrum);
+enum class SpectrumValues { interpolated, points };
+SpectrumSamples sampleSpectrum(const DataSet& spectrum, SpectrumValues values = SpectrumValues::interpolated);
 
 // Building blocks, exposed for tests.
 // spec_cie-style cumulative observer: 65535 times the integral of x-bar

@@ -95,3 +95,44 @@ for f in spectrum_even spectrum_down spectrum_points; do
 done
 awk 'BEGIN { for (x = -0.5; x <= 1.51; x += 0.0625) print x, 0.5 }' > "$tmp/xs"
 { echo 'void specdata s 4 sf specdata2.dat ident.cal cx 0 0'; glow s; } | trace specdata "$tmp/xs"
+
+# Hyperspectral pictures (Radiance_spectra) made by rtrace -co from a specfunc
+# of our own (hsr.cal) on a glow, seen by a parallel view of the unit square.
+hsr() {  # NAME XRES YRES RTRACE-SPECTRAL-OPTIONS...
+  local name=$1 x=$2 y=$3
+  shift 3
+  printf 'void specfunc s 2 hsr hsr.cal 0 2 380 780\ns glow g 0 0 4 1 1 1 0\n' > "$tmp/hsr.rad"
+  printf 'g polygon p 0 0 12 -1e3 -1e3 0  1e3 -1e3 0  1e3 1e3 0  -1e3 1e3 0\n' >> "$tmp/hsr.rad"
+  (cd "$tmp" && oconv -f hsr.rad > hsr.oct)
+  vwrays -ff -pa 0 -x "$x" -y "$y" -vtl -vp .5 .5 1 -vd 0 0 -1 -vu 0 1 0 -vh 1 -vv 1 |
+    rtrace -ffc -co "$@" -x "$x" -y "$y" -ab 0 "$tmp/hsr.oct" > "$name.hsr"
+}
+hsr spec_std 7 5 -cs 8
+hsr spec_narrow 6 4 -cs 5 -cw 420 680
+hsr spec_tall 4 6 -cs 24
+getinfo -a 'PIXASPECT=0.6' < spec_tall.hsr > "$tmp/tall.hsr" && mv "$tmp/tall.hsr" spec_tall.hsr
+
+# trace_bands NAME POINTS N OPTIONS...: as trace, with rtrace -co and its
+# spectral options, so that NAME.out gets "x y s1 .. sN" (the N samples).
+trace_bands() {
+  local name=$1 points=$2 n=$3
+  shift 3
+  { cat; printf 'g polygon p 0 0 12 -1e13 -1e13 0  1e13 -1e13 0  1e13 1e13 0  -1e13 1e13 0\n'; } > "$tmp/scene.rad"
+  oconv "$tmp/scene.rad" > "$tmp/scene.oct"
+  awk '{print $1, $2, 1, 0, 0, -1}' "$points" |
+    rtrace -h -ab 0 -w -fad -co "$@" "$tmp/scene.oct" |
+    od -An -v -tf8 -w$((8 * n)) | awk '{s = sprintf("%.9g", $1); for (i = 2; i <= NF; ++i) s = s sprintf(" %.9g", $i); print s}' > "$tmp/values"
+  paste -d' ' "$points" "$tmp/values" > "$name.out"
+}
+awk 'BEGIN { for (y = -0.3; y < 2.3; y += 0.173) for (x = -0.3; x < 2.3; x += 0.163) print x, y }' > "$tmp/coarse"
+
+# specpict of each: RGB at three components (the identity function; for
+# spec_narrow one weighting each sample by its wavelength), and the samples
+# themselves at the picture's own spectral sampling.
+{ echo 'void specpict s 5 sf spec_std.hsr ident.cal cx cy 0 0'; glow s; } | trace spec_std "$tmp/unit"
+{ echo 'void specpict s 5 sw spec_narrow.hsr ident.cal cx cy 0 0'; glow s; } | trace spec_narrow "$tmp/unit"
+{ echo 'void specpict s 5 sf spec_tall.hsr ident.cal cx cy 0 0'; glow s; } | trace spec_tall "$tmp/unit"
+{ echo 'void specpict s 5 sf spec_std.hsr ident.cal cx cy 0 0'; glow s; } | trace_bands spec_std_bands "$tmp/coarse" 8 -cs 8
+{ echo 'void specpict s 5 sf spec_narrow.hsr ident.cal cx cy 0 0'; glow s; } |
+  trace_bands spec_narrow_bands "$tmp/coarse" 5 -cs 5 -cw 420 680
+{ echo 'void specpict s 5 sf spec_tall.hsr ident.cal cx cy 0 0'; glow s; } | trace_bands spec_tall_bands "$tmp/coarse" 24 -cs 24
