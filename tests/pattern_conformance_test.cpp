@@ -55,7 +55,8 @@ TEST_P(PatternConformance, MatchesRpict) {
   EXPECT_GE(within5, s.rpict_within5 - 0.01) << text;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, PatternConformance, ::testing::Values(Scene{"functions", 0.9781}, Scene{"data", 0.9750}),
+INSTANTIATE_TEST_SUITE_P(Scenes, PatternConformance, ::testing::Values(Scene{"functions", 0.9781}, Scene{"data", 0.9750},
+                                           Scene{"spectral", 1.0}),
                          [](const ::testing::TestParamInfo<Scene>& i) { return i.param.name; });
 
 }  // namespace

@@ -19,7 +19,7 @@ constexpr std::array kSupported{
     Type::trans,   Type::glow,    Type::source, Type::light,    Type::illum,    Type::spotlight, Type::mirror,
     Type::brightfunc, Type::colorfunc, Type::texfunc, Type::mixfunc, Type::brightdata, Type::colordata,
     Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
-    Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata,
+    Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
 };
 
 rad::Color colorOf(const parser::Object& o) {

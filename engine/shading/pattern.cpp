@@ -17,6 +17,7 @@
 #include "rad/picture.h"
 #include "rad/picture_data.h"
 #include "rad/raypath.h"
+#include "rad/spectral_picture.h"
 #include "rad/spectrum.h"
 #include "rad/text_layout.h"
 
@@ -107,7 +108,9 @@ std::string readWhole(const std::string& path) {
 // expressions give, a text's glyphs, a constant) and what they do.
 struct Patterns::Step {
   enum class Kind : std::uint8_t { brightness, color, texture, pattern_mixture, material_mixture };
-  enum class Source : std::uint8_t { function, data, picture, text, constant, spectral_function, spectral_data };
+  enum class Source : std::uint8_t {
+    function, data, picture, text, constant, spectral_function, spectral_data, spectral_picture
+  };
   Kind kind = Kind::brightness;
   Source source = Source::function;
   // function: the values; data, picture: the coordinates (a picture's u, v).
@@ -115,7 +118,8 @@ struct Patterns::Step {
   std::int8_t expression_count = 0;
   std::int8_t value_count = 1;  // 1 (brightness, mixture coefficient) or 3
   // data: one set per value (the same set may repeat); picture: one set of
-  // three channels.
+  // three channels; spectral_data, spectral_picture: one set, its last axis
+  // the wavelength.
   std::array<const rad::DataSet*, 3> data{};
   // Applied to what data and pictures give (none: the values themselves);
   // per value, whether it takes one argument (that value's channel, or the
@@ -214,6 +218,12 @@ class Builder {
     if (!slot) slot = load(o, [&] { return rad::pictureData(rad::readPictureFile(path), path); });
     return slot;
   }
+  const rad::DataSet* spectralPicture(const parser::Object& o, std::string_view name) {
+    const std::string path = find(o, name, "hyperspectral picture");
+    auto& slot = spectral_pictures_[path];
+    if (!slot) slot = load(o, [&] { return rad::spectralPictureData(rad::readSpectralPictureFile(path), path); });
+    return slot;
+  }
   std::shared_ptr<const rad::Font> font(const parser::Object& o, std::string_view name) {
     const std::string path = find(o, name, "font file");
     auto& slot = fonts_[path];
@@ -255,7 +265,7 @@ class Builder {
   cal::ProgramBuilder cal_;
   bool library_loaded_ = false;
   std::unordered_map<std::string, bool> loaded_;
-  std::unordered_map<std::string, const rad::DataSet*> data_files_, pictures_;
+  std::unordered_map<std::string, const rad::DataSet*> data_files_, pictures_, spectral_pictures_;
   std::unordered_map<std::string, std::shared_ptr<const rad::Font>> fonts_;
 };
 
@@ -267,7 +277,7 @@ bool Patterns::handles(Type t) {
     case Type::brightdata: case Type::colordata: case Type::texdata: case Type::mixdata:
     case Type::colorpict: case Type::mixpict:
     case Type::brighttext: case Type::colortext: case Type::mixtext:
-    case Type::spectrum: case Type::specfile: case Type::specfunc: case Type::specdata:
+    case Type::spectrum: case Type::specfile: case Type::specfunc: case Type::specdata: case Type::specpict:
       return true;
     default:
       return false;
@@ -513,6 +523,13 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         s.kind = Step::Kind::color;
         break;
       }
+      case Type::specpict:  // func picture file u v xf
+        need(5);
+        s.source = Step::Source::spectral_picture;
+        s.data[0] = builder.spectralPicture(o, o.strings[1]);
+        function_file(2), expressions(3, 2), function(0, 2);
+        s.kind = Step::Kind::color;
+        break;
       default:
         fail(scene, o, "type not supported yet");
     }
@@ -722,10 +739,17 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
       for (std::size_t k = 0; k < 3; ++k) v[k] = rgb[static_cast<int>(k)];
       return true;
     }
-    case Step::Source::spectral_data: {
+    case Step::Source::spectral_data:
+    case Step::Source::spectral_picture: {
+      // A picture is looked up at (v, u), its vertical first, and its
+      // spectrum taken at the grid's own wavelengths.
+      const bool picture = s.source == Step::Source::spectral_picture;
+      const std::array<double, 2> vu{coords[1], coords[0]};
       const rad::DataSet spectrum = rad::dataVector(
-          *s.data[0], std::span<const double>(coords.data(), static_cast<std::size_t>(s.expression_count)));
-      const rad::SpectrumSamples samples = rad::sampleSpectrum(spectrum);
+          *s.data[0], picture ? std::span<const double>(vu)
+                              : std::span<const double>(coords.data(), static_cast<std::size_t>(s.expression_count)));
+      const rad::SpectrumSamples samples = rad::sampleSpectrum(
+          spectrum, picture ? rad::SpectrumValues::points : rad::SpectrumValues::interpolated);
       std::vector<float> values(samples.values.size());
       for (std::size_t i = 0; i < values.size(); ++i) {
         const std::array<double, 2> args{samples.values[i], samples.wavelengths[i]};

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -258,6 +259,75 @@ TEST(Pattern, TextPatternsFollowTheGlyphs) {
   expectColor(downAt(e2, .5, .5), kDiffuse, .5 * kDiffuse, .25 * kDiffuse);
   expectColor(downAt(e2, .9, .5), .1 * kDiffuse, .1 * kDiffuse, .1 * kDiffuse);
   expectColor(downAt(e2, -.5, .5), 0, 0, .4 * unit);
+}
+
+// A hyperspectral picture of 4 x 2 pixels and 8 samples (780 to 380 nm),
+// each pixel's spectrum flat: the left two columns at mantissa 128 and
+// exponent 128 ((128.5 / 256), as Radiance reads it), the right two half as
+// bright. `resolution` is its resolution line.
+std::string flatSpectra(const std::string& resolution = "-Y 2 +X 4") {
+  std::string s = "#?RADIANCE\nNCOMP=8\nWAVELENGTH_SPLITS= 780 588 480 380\nFORMAT=Radiance_spectra\n\n" + resolution + "\n";
+  for (int row = 0; row < 2; ++row)
+    for (int x = 0; x < 4; ++x) {
+      s += std::string(8, char(128));
+      s += char(x < 2 ? 128 : 127);
+    }
+  return s;
+}
+
+TEST(Pattern, SpecpictTakesEachPixelsSpectrum) {
+  const FunctionFiles files;
+  files.write("flat.hsr", flatSpectra());
+  // v(value, nm): as is; long(value, nm): only the wavelengths above 580 nm.
+  files.write("sp.cal", "v(x, nm) = x;\nlong(x, nm) = if(nm - 580, x, 0);\n");
+  const std::string scene = kSun + sunAt({0, 0, 1}) +
+                            "void specpict all 5 v flat.hsr sp.cal Px Py\n0\n0\n"
+                            "all plastic p 0 0 5 .5 .5 .5 0 0\n"
+                            "void specpict red 5 long flat.hsr sp.cal Px-10 Py\n0\n0\n"
+                            "red plastic q 0 0 5 .5 .5 .5 0 0\n" +
+                            square("p", "left", -10, -10, 5, 10, 0) + square("q", "right", 5, -10, 20, 10, 0);
+  const World w(scene);
+  const auto e = w.engine(files.options());
+  // The picture spans u 0..2 (its width over its height) and v 0..1, its
+  // pixel centres at u = 0, 2/3, 4/3, 2.
+  const double bright = 128.5 / 256;
+  const std::vector<float> ones(8, 1.f);
+  const rad::Color white = rad::spectrumToRgb(ones, 780, 380);
+  // Relative to the largest component (gamut clipping leaves residues near 0).
+  const auto expect_scaled = [&](const rad::Color& got, double f, const rad::Color& rgb) {
+    const double scale = f * kDiffuse * std::max({rgb[0], rgb[1], rgb[2]});
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], f * rgb[c] * kDiffuse, 1e-5 * scale) << c;
+  };
+  expect_scaled(downAt(e, .3, .5), bright, white);
+  expect_scaled(downAt(e, 1.8, .2), bright / 2, white);
+  expect_scaled(downAt(e, 1, .5), .75 * bright, white);  // halfway between the middle pixels
+  // Samples run from the longest wavelength: 755, 705, 655 and 605 nm are kept.
+  const std::vector<float> long_half = {1, 1, 1, 1, 0, 0, 0, 0};
+  const rad::Color reddish = rad::spectrumToRgb(long_half, 780, 380);
+  ASSERT_GT(reddish[0], 2 * reddish[2]);
+  expect_scaled(downAt(e, 10.3, .5), bright, reddish);
+}
+
+TEST(Pattern, SpecpictRefusesWhatRadianceCannotRead) {
+  const FunctionFiles files;
+  files.write("flipped.hsr", flatSpectra("+Y 2 +X 4"));
+  files.write("sp.cal", "v(x, nm) = x;\n");
+  const auto error_of = [&](const std::string& pattern) {
+    try {
+      const World w(litFloor("s", pattern));
+      (void)w.engine(files.options());
+    } catch (const parser::SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  std::string what = error_of("void specpict s 5 v flipped.hsr sp.cal Px Py\n0\n0\n");
+  EXPECT_NE(what.find("specpict 's'"), std::string::npos) << what;
+  EXPECT_NE(what.find("must be in the standard orientation"), std::string::npos) << what;
+  what = error_of("void specpict s 5 v nosuch.hsr sp.cal Px Py\n0\n0\n");
+  EXPECT_NE(what.find("cannot find hyperspectral picture \"nosuch.hsr\""), std::string::npos) << what;
+  what = error_of("void specpict s 4 v flipped.hsr sp.cal Px\n0\n0\n");
+  EXPECT_NE(what.find("specpict"), std::string::npos) << what;
 }
 
 TEST(Pattern, SpectraBecomeRgbFactors) {
