@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -27,14 +28,18 @@ namespace {
 using parser::Type;
 
 // The ray variables every function sees, in the order of Radiance's
-// channels ($1..$27 in func.c): what Patterns supplies as host variables.
+// channels ($1..$27 in func.c), then the variables function materials set
+// (setbrdfunc(); 0 for patterns): what Patterns supplies as host variables.
 enum Channel : int {
   kDx, kDy, kDz, kNx, kNy, kNz, kPx, kPy, kPz, kT, kRdot, kS, kTx, kTy, kTz,
-  kIx, kIy, kIz, kJx, kJy, kJz, kKx, kKy, kKz, kTs, kLu, kLv, kChannelCount
+  kIx, kIy, kIz, kJx, kJy, kJz, kKx, kKy, kKz, kTs, kLu, kLv,
+  kNxP, kNyP, kNzP, kRdotP, kCrP, kCgP, kCbP, kChannelCount
 };
 constexpr std::array<const char*, kChannelCount> kChannelNames{
-    "Dx", "Dy", "Dz", "Nx", "Ny", "Nz", "Px", "Py", "Pz", "T",  "Rdot", "S",  "Tx", "Ty",
-    "Tz", "Ix", "Iy", "Iz", "Jx", "Jy", "Jz", "Kx", "Ky", "Kz", "Ts",   "Lu", "Lv"};
+    "Dx", "Dy", "Dz", "Nx", "Ny", "Nz", "Px",  "Py",    "Pz",  "T",   "Rdot", "S",
+    "Tx", "Ty", "Tz", "Ix", "Iy", "Iz", "Jx",  "Jy",    "Jz",  "Kx",  "Ky",   "Kz",
+    "Ts", "Lu", "Lv", "NxP", "NyP", "NzP", "RdotP", "CrP", "CgP", "CbP"};
+static_assert(kChannelCount == Patterns::kHostCount);
 
 // The visible band Radiance samples spectra over (WLPART[3], WLPART[0]) and
 // its number of samples for a spectral function (MAXCSAMP), at least a
@@ -143,7 +148,7 @@ struct Patterns::Step {
   std::int32_t fore_first = 0, fore_count = 0, back_first = 0, back_count = 0;
 };
 
-namespace {
+namespace pattern_detail {
 
 // Collects everything the scene's functions need, then compiles it once.
 class Builder {
@@ -194,8 +199,9 @@ class Builder {
   cal::ExpressionId expression(const parser::Object& o, std::size_t arg, const std::string& context) {
     return cal_.addExpression(std::string(o.strings[arg]), context, describe(scene_, o));
   }
-  cal::FunctionRef function(const parser::Object& o, std::size_t arg, const std::string& context, int arity) {
-    return cal_.addFunctionReference(std::string(o.strings[arg]), context, arity, describe(scene_, o));
+  cal::FunctionRef function(const parser::Object& o, std::size_t arg, const std::string& context, int arity,
+                            bool fewer_allowed = false) {
+    return cal_.addFunctionReference(std::string(o.strings[arg]), context, arity, describe(scene_, o), fewer_allowed);
   }
 
   // A file the primitive names, found along the function path.
@@ -269,7 +275,28 @@ class Builder {
   std::unordered_map<std::string, std::shared_ptr<const rad::Font>> fonts_;
 };
 
-}  // namespace
+}  // namespace pattern_detail
+
+using pattern_detail::Builder;
+
+std::string FunctionCompiler::functionFile(const parser::Object& o, std::size_t file_arg) {
+  return builder_->loadFunctionFile(o, file_arg);
+}
+
+FunctionTransform FunctionCompiler::transform(const parser::Object& o, std::size_t file_arg) {
+  return builder_->transformOf(o, file_arg + 1);
+}
+
+cal::ExpressionId FunctionCompiler::expression(const parser::Object& o, std::size_t arg, const std::string& context) {
+  builder_->loadLibrary();
+  return builder_->expression(o, arg, context);
+}
+
+cal::FunctionRef FunctionCompiler::function(const parser::Object& o, std::size_t arg, const std::string& context,
+                                            int given) {
+  builder_->loadLibrary();
+  return builder_->function(o, arg, context, given, true);
+}
 
 bool Patterns::handles(Type t) {
   switch (t) {
@@ -288,7 +315,8 @@ Patterns::~Patterns() = default;
 Patterns::Patterns(Patterns&&) noexcept = default;
 Patterns& Patterns::operator=(Patterns&&) noexcept = default;
 
-Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
+Patterns::Patterns(const parser::Scene& scene, const std::string& function_path,
+                   const std::function<void(FunctionCompiler&)>& materials)
     : scene_(&scene), id_(next_patterns_id.fetch_add(1)) {
   const auto& objects = scene.objects();
   const auto n = static_cast<std::int32_t>(objects.size());
@@ -299,6 +327,10 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
 
   storage_ = std::make_unique<Storage>();
   Builder builder(scene, function_path, *storage_);
+  if (materials) {
+    FunctionCompiler compiler(builder);
+    materials(compiler);
+  }
   std::vector<std::int32_t> step_of(objects.size(), -1);
   std::vector<char> walked(objects.size(), 0);
   std::vector<char> reaches(objects.size(), 0);  // 1: no, 2: yes (mixture sides reach a material)
@@ -631,20 +663,37 @@ const Patterns::Mixture* Patterns::mixture(std::int32_t material) const {
 
 namespace {
 
-// The calling thread's evaluation context for one Patterns.
+// The calling thread's evaluation context for one Patterns, what it was
+// last set up for (a MaterialScope's token, 0 for anything else) and the
+// warnings its evaluations have given.
 struct ThreadContext {
   std::uint64_t owner = 0;
   std::unique_ptr<cal::Context> context;
+  std::uint64_t bound = 0;
+  std::uint64_t next_token = 0;
+  mutable std::uint64_t warnings = 0;
 };
 
-cal::Context& threadContext(const cal::Program& program, std::uint64_t owner) {
+ThreadContext& threadState(const cal::Program& program, std::uint64_t owner) {
   thread_local ThreadContext tc;
   if (tc.owner != owner) {
     tc.context = std::make_unique<cal::Context>(program, kPatternMaxDepth);
+    tc.context->setWarnings({&tc, [](const void* data, std::string_view) {
+                               ++static_cast<const ThreadContext*>(data)->warnings;
+                             }});
     tc.owner = owner;
+    tc.bound = 0;
   }
+  return tc;
+}
+
+// The context for a pattern's evaluation (which leaves no MaterialScope set up).
+cal::Context& threadContext(const cal::Program& program, std::uint64_t owner) {
+  ThreadContext& tc = threadState(program, owner);
+  tc.bound = 0;
   return *tc.context;
 }
+
 
 // chanvalue(): the ray variables in the function's coordinates.
 void channels(const PatternHit& at, const FunctionTransform& xf, std::array<double, kChannelCount>& c) {
@@ -815,6 +864,46 @@ void Patterns::applyStep(const Step& s, const PatternHit& at, PatternState& stat
 double Patterns::mixtureCoefficient(const Mixture& m, const PatternHit& at) const {
   std::array<double, 3> v{};
   return values(steps_[static_cast<std::size_t>(m.step)], at, v) ? v[0] : -1.0;
+}
+
+Patterns::MaterialScope Patterns::materialScope(const PatternHit& at, const FunctionTransform& xf,
+                                                std::span<const double> args, const MaterialVariables& v) const {
+  MaterialScope scope;
+  scope.patterns_ = this;
+  scope.args_ = args;
+  channels(at, xf, scope.hosts_);
+  const Vec3 n = functionDirection(xf, v.perturbed_normal_world);
+  scope.hosts_[kNxP] = n[0];
+  scope.hosts_[kNyP] = n[1];
+  scope.hosts_[kNzP] = n[2];
+  scope.hosts_[kRdotP] = v.perturbed_dot;
+  for (int i = 0; i < 3; ++i) scope.hosts_[static_cast<std::size_t>(kCrP + i)] = v.color[i];
+  scope.token_ = ++threadState(*program_, id_).next_token;
+  return scope;
+}
+
+void Patterns::MaterialScope::bind() {
+  ThreadContext& tc = threadState(*patterns_->program_, patterns_->id_);
+  if (tc.bound == token_) return;
+  tc.context->setArguments(args_);
+  tc.context->setHosts(hosts_);
+  tc.bound = token_;
+}
+
+double Patterns::MaterialScope::value(cal::ExpressionId e) {
+  bind();
+  ThreadContext& tc = threadState(*patterns_->program_, patterns_->id_);
+  const std::uint64_t before = tc.warnings;
+  const double v = cal::evaluate(*patterns_->program_, *tc.context, e);
+  return tc.warnings == before && std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
+}
+
+double Patterns::MaterialScope::call(cal::FunctionRef f, std::span<const double> values) {
+  bind();
+  ThreadContext& tc = threadState(*patterns_->program_, patterns_->id_);
+  const std::uint64_t before = tc.warnings;
+  const double v = cal::call(*patterns_->program_, *tc.context, f, values);
+  return tc.warnings == before && std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace engine

@@ -142,7 +142,24 @@ class RayEngine {
                      Sampler& sampler, const Split* split) const;
   Result shadeEmitter(const EmitterMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
                       Sampler& sampler, const Split* split) const;
+  // The function materials (function_material.cpp).
+  Result shadeFunction(const FunctionMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                       const Path& path, Sampler& sampler, const Split* split) const;
+  Result shadeBrtdf(const BrtdfMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                    const Path& path, Sampler& sampler, const Split* split) const;
 
+  // One specular child ray of component `id` at `hit` (glass's, BRTDfunc's,
+  // plastic's pure reflection and transmission): notes the coefficient and,
+  // when the split wants the component and spawn() lets the ray go, traces
+  // `child_ray` and adds its radiance times the coefficient (as spawn() left
+  // it) to `acc`; returns what it traced and what it added.
+  struct SpecularChild {
+    Result traced;
+    rad::Color added;
+  };
+  std::optional<SpecularChild> specularChild(ComponentId id, RayKind kind, rad::Color coef, const Ray& child_ray,
+                                             const SurfaceHit& hit, const Path& path, Sampler& sampler,
+                                             const Split* split, Accum& acc) const;
   // rayorigin(): the child's path; false when -lr/-lw (or roulette) stop it.
   // May scale `coef` (roulette survivors).
   bool spawn(const Path& parent, double parent_t, RayKind kind, rad::Color* coef, Path& child,
@@ -174,6 +191,12 @@ class RayEngine {
   // adaptively (-dt, -dc); `normal` faces the arriving ray.
   void direct(const Vec3& point_world, const Vec3& normal_world, const Path& path, Accum& accum,
               Sampler& sampler, SourceCoefficient coefficient) const;
+  // A material's direct light at `hit` (`normal` facing the arriving ray),
+  // added to `acc` when the split wants it. At a first hit the shadow-test
+  // threshold (-dt) sees the direct light only, so that the direct
+  // component does not depend on the others.
+  void directAt(const SurfaceHit& hit, const Vec3& normal_world, const Path& path, Sampler& sampler,
+                const Split* split, Accum& acc, SourceCoefficient coefficient) const;
 
   const parser::Scene& scene_;
   RenderOptions options_;
