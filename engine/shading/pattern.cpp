@@ -402,9 +402,12 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path,
       s.expression_count = static_cast<std::int8_t>(count);
       s.transform = builder.transformOf(o, first + count);
     };
+    // A fixed number of values is passed as Radiance's funvalue() passes
+    // them: a function of fewer parameters takes the first (genssky's sky
+    // gives specpict rayinit.cal's noop).
     const auto function = [&](std::size_t arg, int arity) {
       const auto k = static_cast<std::size_t>(s.function_count++);
-      s.functions[k] = builder.function(o, arg, context, arity);
+      s.functions[k] = builder.function(o, arg, context, arity, arity != cal::kOwnArity);
       s.own_arity[k] = arity == cal::kOwnArity;
       s.function_arg[k] = static_cast<std::int8_t>(arg);
     };

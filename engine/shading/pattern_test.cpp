@@ -261,8 +261,12 @@ TEST(Pattern, SpecpictTakesEachPixelsSpectrum) {
                             "void specpict all 5 v flat.hsr sp.cal Px Py\n0\n0\n"
                             "all plastic p 0 0 5 .5 .5 .5 0 0\n"
                             "void specpict red 5 long flat.hsr sp.cal Px-10 Py\n0\n0\n"
-                            "red plastic q 0 0 5 .5 .5 .5 0 0\n" +
-                            square("p", "left", -10, -10, 5, 10, 0) + square("q", "right", 5, -10, 20, 10, 0);
+                            "red plastic q 0 0 5 .5 .5 .5 0 0\n"
+                            // rayinit.cal's noop takes the first of the two values, as genssky has it.
+                            "void specpict plain 5 noop flat.hsr . Px-30 Py\n0\n0\n"
+                            "plain plastic r 0 0 5 .5 .5 .5 0 0\n" +
+                            square("p", "left", -10, -10, 5, 10, 0) + square("q", "right", 5, -10, 20, 10, 0) +
+                            square("r", "far", 20, -10, 40, 10, 0);
   const World w(scene);
   const auto e = w.engine(files.options());
   // The picture spans u 0..2 (its width over its height) and v 0..1, its
@@ -283,6 +287,7 @@ TEST(Pattern, SpecpictTakesEachPixelsSpectrum) {
   const rad::Color reddish = rad::spectrumToRgb(long_half, 780, 380);
   ASSERT_GT(reddish[0], 2 * reddish[2]);
   expect_scaled(downAt(e, 10.3, .5), bright, reddish);
+  expect_scaled(downAt(e, 31.8, .2), bright / 2, white);
 }
 
 TEST(Pattern, SpecpictRefusesWhatRadianceCannotRead) {
