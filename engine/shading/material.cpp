@@ -19,8 +19,8 @@ constexpr std::array kSupported{
     Type::trans,   Type::glow,    Type::source, Type::light,    Type::illum,    Type::spotlight, Type::mirror,
     Type::brightfunc, Type::colorfunc, Type::texfunc, Type::mixfunc, Type::brightdata, Type::colordata,
     Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
-    Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::plasfunc, Type::metfunc,
-    Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
+    Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
+    Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
 };
 
 // The colour in real arguments first .. first + 2.
