@@ -21,11 +21,12 @@ printf '#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 2\n\x80\x80\x80\x81\x80\x8
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/rad/fuzz/picture_reader_fuzz -max_total_time="$seconds" \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
 
-# The hyperspectral picture reader, seeded with our reference pictures and
+# The hyperspectral picture reader, seeded with our reference pictures (and
+# genssky's sky) and
 # small ones (flat bytes, and run-length scanlines at three components).
 corpus=build-fuzz/corpus/spectral
 mkdir -p "$corpus"
-cp -f rad/testdata/radiance/spec_*.hsr "$corpus/"
+cp -f rad/testdata/radiance/spec_*.hsr tests/data/patterns/*.hsr "$corpus/"
 printf '#?RADIANCE\nNCOMP=4\nWAVELENGTH_SPLITS= 780 588 480 380\nFORMAT=Radiance_spectra\n\n-Y 2 +X 2\n\x80\x40\x20\x10\x81\x01\x02\x03\x80\x7f\0\0\0\0\0\xff\xff\xff\xff\x90' > "$corpus/tiny.hsr"
 printf '#?RADIANCE\nNCOMP=3\nFORMAT=Radiance_spectra\n\n-Y 1 +X 2\n\x80\x80\x80\x81\x01\x01\x01\x01' > "$corpus/three.hsr"
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/rad/fuzz/spectral_picture_fuzz -max_total_time="$seconds" -max_len=4096 \
