@@ -5,6 +5,7 @@
 
 #include "parser/error.h"
 #include "parser/reader.h"
+#include "rad/raypath.h"
 
 namespace parser {
 
@@ -37,6 +38,9 @@ struct Scene::Storage {
   Arena<double> reals;
   Arena<char> chars;
   Arena<std::string_view> strings;
+  std::vector<MeshUse> meshes;
+  std::unordered_map<std::int32_t, std::size_t> mesh_of;          // object -> meshes index
+  std::unordered_map<std::string, std::size_t> mesh_by_path;      // file read -> meshes index
 
   std::string_view save(std::string_view s) {
     if (s.empty()) return {};
@@ -193,6 +197,75 @@ class SceneBuilder {
   const ParseOptions& options_;
 };
 
+const Scene::MeshUse* Scene::mesh(std::int32_t object) const {
+  const auto it = storage_->mesh_of.find(object);
+  return it == storage_->mesh_of.end() ? nullptr : &storage_->meshes[it->second];
+}
+
+void Scene::loadMeshes(const ParseOptions& options) {
+  Storage& store = *storage_;
+  const std::size_t count = objects_.size();  // the modifiers appended below are not meshes
+  for (std::size_t i = 0; i < count; ++i) {
+    const Object& o = objects_[i];
+    const auto index = static_cast<std::int32_t>(i);
+    if (o.type != Type::mesh || store.mesh_of.count(index)) continue;
+    const std::string what = "mesh '" + std::string(o.name) + "'";
+    if (o.strings.empty()) throw SceneError(place(o), what + ": bad # arguments");
+    const std::string name(o.strings[0]);
+    if (!options.commands.allow_file_reads) throw SceneError(place(o), what + ": cannot read \"" + name + "\": reading files is refused");
+    const auto found = rad::findOnRaypath(name, options.commands.raypath, options.commands.cwd);
+    if (!found) throw SceneError(place(o), what + ": cannot find mesh file \"" + name + "\"");
+    const std::string path = joinPath(options.commands.cwd, *found);
+    auto [it, inserted] = store.mesh_by_path.try_emplace(path, store.meshes.size());
+    if (inserted) {
+      MeshUse use;
+      try {
+        use.file = std::make_shared<const MeshFile>(loadMeshFile(path, name));
+      } catch (const rad::Error& e) {
+        store.mesh_by_path.erase(it);
+        throw SceneError(place(o), what + ": " + e.what());
+      }
+      use.first_material = static_cast<std::int32_t>(objects_.size());
+      const auto source = static_cast<std::uint32_t>(sources_.size());
+      sources_.push_back(StreamOrigin::file(name));
+      for (const BinaryObject& b : use.file->materials) {
+        if (b.type == Type::alias)
+          throw SceneError(place(objects_[i]), what + ": " + name + ": alias '" + b.name + "' among its materials is not supported");
+        appendBinary(b, use.first_material, source);
+      }
+      store.meshes.push_back(std::move(use));
+    }
+    store.mesh_of.emplace(index, it->second);
+  }
+}
+
+// One object of a binary list whose first object is at `first`: kept as the
+// text reader keeps objects, its material resolved the same way, but not
+// entered in the name table (Radiance reads them after the scene).
+void Scene::appendBinary(const BinaryObject& b, std::int32_t first, std::uint32_t source) {
+  Storage& store = *storage_;
+  Object o;
+  o.type = b.type;
+  o.source = source;
+  o.modifier = b.modifier < 0 ? kVoid : first + b.modifier;
+  o.name = store.save(b.name);
+  if (!b.strings.empty()) {
+    auto s = store.strings.allocate(b.strings.size());
+    for (std::size_t k = 0; k < b.strings.size(); ++k) s[k] = store.save(b.strings[k]);
+    o.strings = s;
+  }
+  if (!b.reals.empty()) {
+    auto r = store.reals.allocate(b.reals.size());
+    std::memcpy(r.data(), b.reals.data(), b.reals.size() * sizeof(double));
+    o.reals = r;
+  }
+  if (typeInfo(b.type).flags & (kMaterial | kMixture))
+    o.material = static_cast<std::int32_t>(objects_.size());
+  else
+    o.material = o.modifier == kVoid ? kVoid : objects_[static_cast<std::size_t>(o.modifier)].material;
+  objects_.push_back(o);
+}
+
 void Scene::readText(std::string text, const std::string& where, const ParseOptions& options) {
   Input in(std::move(text));
   SceneBuilder(*this, options).read(in, StreamOrigin::file(where), options.commands.depth);
@@ -212,12 +285,14 @@ void Scene::readFile(const std::string& path, const ParseOptions& options) {
 Scene parseFiles(const std::vector<std::string>& paths, const ParseOptions& options) {
   Scene scene;
   for (const auto& p : paths) scene.readFile(p, options);
+  scene.loadMeshes(options);
   return scene;
 }
 
 Scene parseText(std::string text, const std::string& where, const ParseOptions& options) {
   Scene scene;
   scene.readText(std::move(text), where, options);
+  scene.loadMeshes(options);
   return scene;
 }
 

@@ -14,6 +14,7 @@
 
 #include "parser/command.h"
 #include "parser/error.h"
+#include "parser/mesh_file.h"
 #include "parser/types.h"
 
 namespace parser {
@@ -59,6 +60,22 @@ class Scene {
   // Reads a file; "-" is standard input.
   void readFile(const std::string& path, const ParseOptions& options);
 
+  // A mesh object's compiled mesh, and where the modifiers stored in it are
+  // among objects() (Radiance's mat0: they follow every object read from
+  // scene text, in the mesh's order). Null for other objects.
+  struct MeshUse {
+    std::shared_ptr<const MeshFile> file;
+    std::int32_t first_material = kVoid;
+  };
+  const MeshUse* mesh(std::int32_t object) const;
+  // Reads the files of the mesh objects not yet loaded (found along
+  // options.commands.raypath from its cwd; one read per file however many
+  // objects use it) and appends their modifiers. parseFiles() and
+  // parseText() call it. Throws SceneError naming the object and the file
+  // ("scene.rad:3: mesh 'm': m.rtm: truncated mesh file"), also when
+  // options.commands.allow_file_reads is off.
+  void loadMeshes(const ParseOptions& options);
+
   // The first object whose type is not in `supported`, for the engine's
   // "type 'brightfunc' not supported yet: first used at scene.rad:12".
   std::optional<std::string> firstUnsupported(std::span<const Type> supported) const;
@@ -70,6 +87,7 @@ class Scene {
 
  private:
   friend class SceneBuilder;
+  void appendBinary(const BinaryObject& b, std::int32_t first, std::uint32_t source);
   struct Storage;
   std::vector<Object> objects_;
   std::vector<StreamOrigin> sources_;  // where each stream's lines are

@@ -389,8 +389,6 @@ std::string errorOf(const std::string& text) {
 }
 
 TEST(Geometry, UnsupportedTypes) {
-  EXPECT_EQ(errorOf(std::string(kMaterials) + square("white", "sq", 0) + "white mesh m 1 thing.rtm 0 0\n"),
-            "type 'mesh' not supported yet: first used at t.rad:5");
   EXPECT_EQ(errorOf(std::string(kMaterials) + "white instance i 1 thing.oct 0 0\n"),
             "type 'instance' not supported yet: first used at t.rad:4");
 }

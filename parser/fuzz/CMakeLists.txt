@@ -3,3 +3,9 @@ add_executable(scene_parser_fuzz scene_parser_fuzz.cpp)
 target_link_libraries(scene_parser_fuzz PRIVATE parser)
 target_compile_options(scene_parser_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_options(scene_parser_fuzz PRIVATE -fsanitize=fuzzer)
+
+# libFuzzer target for the .rtm mesh reader.
+add_executable(mesh_file_fuzz mesh_file_fuzz.cpp)
+target_link_libraries(mesh_file_fuzz PRIVATE parser)
+target_compile_options(mesh_file_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(mesh_file_fuzz PRIVATE -fsanitize=fuzzer)
