@@ -24,6 +24,8 @@ struct Ray {
   double tmax = std::numeric_limits<double>::infinity();
 };
 
+struct FunctionTransform;  // engine/shading/pattern.h
+
 struct SurfaceHit {
   double t = 0.0;  // distance from the ray origin, world units
   Vec3 point_world;
@@ -34,6 +36,17 @@ struct SurfaceHit {
   Vec3 normal_world;
   std::int32_t object = -1;  // index into parser::Scene::objects() of the surface
   bool flat = false;         // polygon or ring (Radiance's "flat" surfaces)
+
+  // Set by mesh triangles (Radiance's o_mesh): the interpolated vertex
+  // normal's difference from normal_world (Radiance's pert, before any
+  // texture); the local (u,v) coordinates (Lu Lv; 0 without); the triangle's
+  // own material when the mesh object's modifier is void (an object index;
+  // -1: the object's modifier shades), and then the mesh's transform, the
+  // coordinates patterns on that material work in (Radiance's rox).
+  Vec3 perturbation = Vec3::Zero();
+  Vec2 uv = Vec2::Zero();
+  std::int32_t modifier = -1;
+  const FunctionTransform* placement = nullptr;
 
   // Radiance's rod: > 0 when the ray hit the front side.
   double rod(const Ray& ray) const { return -ray.dir_world.dot(normal_world); }

@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "engine/geometry/mesh_geometry.h"
 #include "engine/geometry/shapes.h"
 #include "engine/geometry/triangulate.h"
 #include "parser/error.h"
@@ -68,6 +69,9 @@ struct GeometryData {
   ShapeSet<Sphere> spheres;
   ShapeSet<Cone> cones;
   ShapeSet<Ring> rings;
+  ShapeSet<MeshFacet> mesh_facets;
+  MeshPlacements mesh_placements;
+  unsigned mesh_geometry = RTC_INVALID_GEOMETRY_ID;
   std::vector<TieKey> tie;  // per scene object
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   Box padded_box{Vec3::Zero(), Vec3::Zero()};
@@ -173,9 +177,10 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
   reinterpret_cast<RTCRay*>(args->ray)->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
 }
 
+// Returns the geometry's ID (RTC_INVALID_GEOMETRY_ID when the set is empty).
 template <class Shape, bool kFlat>
-void attach(RTCDevice device, RTCScene scene, ShapeSet<Shape>& set, const Vec3& pad) {
-  if (set.shapes.empty()) return;
+unsigned attach(RTCDevice device, RTCScene scene, ShapeSet<Shape>& set, const Vec3& pad) {
+  if (set.shapes.empty()) return RTC_INVALID_GEOMETRY_ID;
   set.padded.resize(set.boxes.size());
   for (std::size_t i = 0; i < set.boxes.size(); ++i) {
     const Vec3 lo = set.boxes[i].lo - pad, hi = set.boxes[i].hi + pad;
@@ -189,8 +194,9 @@ void attach(RTCDevice device, RTCScene scene, ShapeSet<Shape>& set, const Vec3& 
   rtcSetGeometryIntersectFunction(geom, &intersectCallback<Shape, kFlat>);
   rtcSetGeometryOccludedFunction(geom, &occludedCallback<Shape>);
   rtcCommitGeometry(geom);
-  rtcAttachGeometry(scene, geom);
+  const unsigned id = rtcAttachGeometry(scene, geom);
   rtcReleaseGeometry(geom);
+  return id;
 }
 
 // Reads the scene's surfaces into the shape sets, with Radiance's checks.
@@ -212,12 +218,15 @@ class Builder {
         case Type::cylinder: case Type::tube: cylinder(o, index); break;
         case Type::ring: ring(o, index); break;
         case Type::source: out_.sources.push_back(index); break;
-        case Type::instance: case Type::mesh:
+        case Type::mesh:
+          addMesh(scene_, index, out_.mesh_facets.shapes, out_.mesh_facets.boxes, out_.mesh_placements);
+          break;
+        case Type::instance:
           throw parser::SceneError("type '" + std::string(parser::typeName(o.type)) +
                                    "' not supported yet: first used at " + scene_.location(o));
         default: break;  // modifiers
       }
-      if (parser::isSurface(o.type)) {
+      if (parser::isSurface(o.type) || o.type == Type::mesh) {
         TieKey& key = out_.tie[i];
         key.modifier = o.modifier;
         if (o.material != parser::kVoid) {
@@ -403,6 +412,7 @@ SceneGeometry SceneGeometry::build(const parser::Scene& scene) {
   growBounds(m.spheres, m.lo, m.hi, any);
   growBounds(m.cones, m.lo, m.hi, any);
   growBounds(m.rings, m.lo, m.hi, any);
+  growBounds(m.mesh_facets, m.lo, m.hi, any);
   m.size = any ? (m.hi - m.lo).maxCoeff() : 0.0;
 
   // Padding for Embree's float boxes: float rounding of the coordinates and
@@ -420,6 +430,7 @@ SceneGeometry SceneGeometry::build(const parser::Scene& scene) {
   attach<Sphere, false>(m.device, m.scene, m.spheres, pad);
   attach<Cone, false>(m.device, m.scene, m.cones, pad);
   attach<Ring, true>(m.device, m.scene, m.rings, pad);
+  m.mesh_geometry = attach<MeshFacet, false>(m.device, m.scene, m.mesh_facets, pad);
   rtcCommitScene(m.scene);
   if (rtcGetDeviceError(m.device) != RTC_ERROR_NONE) throw std::runtime_error("Embree could not build the scene");
   return g;
@@ -486,6 +497,8 @@ std::optional<SurfaceHit> SceneGeometry::intersect(const Ray& ray) const {
   hit.normal_world = ctx.n;
   hit.object = ctx.object;
   hit.flat = ctx.flat;
+  if (rh.hit.geomID == m.mesh_geometry && m.mesh_geometry != RTC_INVALID_GEOMETRY_ID)
+    finishMeshHit(m.mesh_placements, m.mesh_facets.shapes[rh.hit.primID], hit);
   return hit;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The scene's surfaces in an Embree 3 BVH: polygons triangulated (concave ones
 // and Radiance's seam holes included), spheres, bubbles, cones, cups,
-// cylinders, tubes and rings intersected analytically in double precision as
-// Embree user geometry. Thread-safe for concurrent intersect() calls.
+// cylinders, tubes, rings and the triangles of meshes (mesh_geometry.h)
+// intersected in double precision as Embree user geometry. Thread-safe for concurrent intersect() calls.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -20,7 +20,7 @@ class SceneGeometry {
   // cylinder, tube, ring; `source` objects are distant lights, kept apart).
   // Throws parser::SceneError (file:line: type 'name': reason) for geometry
   // that cannot be built, e.g. a degenerate ring, and for surface types the
-  // engine cannot render yet (instance, mesh): "type 'mesh' not supported
+  // engine cannot render yet (instance): "type 'instance' not supported
   // yet: first used at scene.rad:12".
   static SceneGeometry build(const parser::Scene& scene);
 

@@ -33,7 +33,7 @@ struct BrdfHit {
   rad::Color rdiff, tdiff;
   double rspec = 1, trans = .5, tspec = 1;  // BRTDfunc's stand-ins
   Vec3 pnorm;  // the perturbed normal, facing the ray
-  const FunctionTransform* transform = nullptr;
+  FunctionTransform transform;  // the material's, after a mesh's (placedTransform())
 };
 
 // dirbrdf(): the coefficient of a light source in direction `l` (unit,
@@ -45,7 +45,7 @@ rad::Color sourceCoefficient(const BrdfHit& h, const Vec3& l, double omega) {
   if (ldot < 0 ? h.trans <= kTiny : h.trans >= 1.0 - kTiny) return out;  // wrong side
   out = scaled(ldot > 0 ? h.rdiff : h.tdiff, std::abs(ldot) * omega / kPi);
   if (ldot > 0 ? h.rspec <= kTiny : h.tspec <= kTiny) return out;  // diffuse only
-  const Vec3 d = functionDirection(*h.transform, l);
+  const Vec3 d = functionDirection(h.transform, l);
   const std::array<double, 4> given{d[0], d[1], d[2], omega};
   std::array<double, 3> f{};
   double b = 0;
@@ -111,7 +111,7 @@ RayEngine::Result RayEngine::shadeFunction(const FunctionMaterial& m, const Text
 
   BrdfHit h;
   h.function = &m;
-  h.transform = &m.transform;
+  h.transform = placedTransform(m.transform, hit);
   h.rspec = m.specularity;
   h.trans = m.transmissivity;
   h.tspec = m.trans_specular;
@@ -119,7 +119,7 @@ RayEngine::Result RayEngine::shadeFunction(const FunctionMaterial& m, const Text
   h.mcolor = mul(m.color, pattern.color);
   h.rdiff = scaled(h.mcolor, 1.0 - h.trans - h.rspec);
   h.tdiff = scaled(h.mcolor, h.trans - h.tspec);
-  h.scope = patterns_.materialScope(patternHit(ray, facing, path), m.transform, m.args, {h.pnorm, pdot, h.mcolor});
+  h.scope = patterns_.materialScope(patternHit(ray, facing, path), h.transform, m.args, {h.pnorm, pdot, h.mcolor});
 
   // The specular share goes with the ambient: no specular rays are traced.
   Accum acc{{}, split};
@@ -160,7 +160,7 @@ RayEngine::Result RayEngine::shadeBrtdf(const BrtdfMaterial& m, const Texturing&
 
   BrdfHit h;
   h.brtdf = &m;
-  h.transform = &m.transform;
+  h.transform = placedTransform(m.transform, hit);
   PatternState pattern = texture(tx, ray, hit, path);
   const bool textured = pattern.perturbation.squaredNorm() > kTiny * kTiny;
   double pdot = rod;
@@ -171,7 +171,7 @@ RayEngine::Result RayEngine::shadeBrtdf(const BrtdfMaterial& m, const Texturing&
   h.rdiff = mul(rod > 0 ? m.front_diffuse : m.back_diffuse, h.mcolor);
   h.tdiff = mul(m.transmitted_diffuse, h.mcolor);
   const bool reflects = maxChannel(h.rdiff) > kTiny, transmits = maxChannel(h.tdiff) > kTiny;
-  h.scope = patterns_.materialScope(patternHit(ray, hit, path), m.transform, m.args, {h.pnorm, pdot, h.mcolor});
+  h.scope = patterns_.materialScope(patternHit(ray, hit, path), h.transform, m.args, {h.pnorm, pdot, h.mcolor});
   // A colour from three expressions; false on a compute error.
   const auto color_of = [&](const std::array<cal::ExpressionId, 3>& e, rad::Color& c) {
     for (int i = 0; i < 3; ++i) {

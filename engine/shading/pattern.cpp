@@ -779,6 +779,19 @@ cal::Context& threadContext(const cal::Program& program, std::uint64_t owner) {
 }
 
 
+// Row vectors: a then b.
+parser::Transform then(const parser::Transform& a, const parser::Transform& b) {
+  parser::Transform r;
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = 0; j < 4; ++j) {
+      double sum = 0;
+      for (std::size_t k = 0; k < 4; ++k) sum += a.m[i][k] * b.m[k][j];
+      r.m[i][j] = sum;
+    }
+  r.scale = a.scale * b.scale;
+  return r;
+}
+
 // chanvalue(): the ray variables in the function's coordinates.
 void channels(const PatternHit& at, const FunctionTransform& xf, std::array<double, kChannelCount>& c) {
   const Ray& ray = *at.ray;
@@ -802,10 +815,21 @@ void channels(const PatternHit& at, const FunctionTransform& xf, std::array<doub
   c[kRdot] = std::clamp(hit.rod(ray), -1.0, 1.0);
   c[kS] = sca;
   c[kTs] = (hit.t + at.shadow_distance) * sca;
-  c[kLu] = c[kLv] = 0;
+  c[kLu] = hit.uv[0];
+  c[kLv] = hit.uv[1];
 }
 
 }  // namespace
+
+FunctionTransform placedTransform(const FunctionTransform& xf, const SurfaceHit& hit) {
+  if (!hit.placement) return xf;
+  const FunctionTransform& p = *hit.placement;
+  FunctionTransform r;
+  r.inverse = then(p.inverse, xf.inverse);  // world to the mesh's coordinates, then to the function's
+  r.forward = then(xf.forward, p.forward);
+  r.identity = false;
+  return r;
+}
 
 void Patterns::apply(std::int32_t first, std::int32_t count, const PatternHit& at, PatternState& state) const {
   for (std::int32_t k = 0; k < count; ++k)
@@ -831,7 +855,8 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
   tc.bound = 0;
   cal::Context& context = *tc.context;
   std::array<double, kChannelCount> c{};
-  channels(at, s.transform, c);
+  if (at.hit->placement) channels(at, placedTransform(s.transform, *at.hit), c);
+  else channels(at, s.transform, c);
   context.setArguments(s.args);
   context.setHosts(c);
   tc.channels = c.data(), tc.rod = at.hit->rod(*at.ray), tc.args = s.args;
@@ -928,12 +953,14 @@ void Patterns::applyStep(const Step& s, const PatternHit& at, PatternState& stat
       return;
     case Step::Kind::texture: {
       Vec3 d(v[0], v[1], v[2]);
-      if (!s.transform.identity) {
-        const auto& f = s.transform.forward.m;
+      FunctionTransform placed;
+      const FunctionTransform& xf = at.hit->placement ? (placed = placedTransform(s.transform, *at.hit)) : s.transform;
+      if (!xf.identity) {
+        const auto& f = xf.forward.m;
         d = Vec3(d[0] * f[0][0] + d[1] * f[1][0] + d[2] * f[2][0], d[0] * f[0][1] + d[1] * f[1][1] + d[2] * f[2][1],
                  d[0] * f[0][2] + d[1] * f[1][2] + d[2] * f[2][2]);
       }
-      state.perturbation += d / s.transform.forward.scale;
+      state.perturbation += d / xf.forward.scale;
       return;
     }
     case Step::Kind::pattern_mixture: {

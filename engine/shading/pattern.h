@@ -55,6 +55,11 @@ struct FunctionTransform {
   bool identity = true;
 };
 
+// A function's transform as it applies at a hit: on a mesh triangle's own
+// material (hit.placement), the mesh's transform comes first, as Radiance's
+// rox makes it.
+FunctionTransform placedTransform(const FunctionTransform& xf, const SurfaceHit& hit);
+
 // A direction in a function's coordinates (the ray variables' D and N, the
 // light directions function materials are given): chanvalue()'s rule.
 inline Vec3 functionDirection(const FunctionTransform& xf, const Vec3& d) {
@@ -153,7 +158,8 @@ class Patterns {
   double mixtureCoefficient(const Mixture& m, const PatternHit& at) const;
 
   // A function material's evaluations at a hit, as Radiance's setbrdfunc()
-  // prepares them: the ray variables (`at`) in the material's coordinates,
+  // prepares them: the ray variables (`at`) in the material's coordinates
+  // (`xf`, from placedTransform()),
   // its real arguments for arg(n) and the MaterialVariables. The values are
   // set in the calling thread's context when first needed and again after
   // anything else was evaluated there (a source's pattern between two source

@@ -113,7 +113,7 @@ RayEngine::Result RayEngine::traceRay(const Ray& ray, const Path& path, Sampler&
 
 RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler,
                                       const Split* split) const {
-  const std::int32_t modifier = scene_.objects()[static_cast<std::size_t>(hit.object)].modifier;
+  const std::int32_t modifier = shadingModifier(hit);
   if (modifier == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
   const std::int32_t material = patterns_.entry(modifier).material;
   if (material == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
@@ -126,10 +126,16 @@ RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, con
     if (!std::holds_alternative<EmitterMaterial>(params)) {
       static constexpr auto kPiF = static_cast<float>(kPi);
       static constexpr NormalMaterial kLambertian{{kPiF, kPiF, kPiF}, 0, 0, 0, 0, false, false};
-      return shadeNormal(kLambertian, Texturing{}, ray, hit, path, sampler, split);
+      return shadeNormal(kLambertian, Texturing{nullptr, PatternState{{1.f, 1.f, 1.f}, hit.perturbation}}, ray, hit,
+                         path, sampler, split);
     }
   }
-  return shadeMaterial(modifier, ray, hit, path, sampler, split);
+  // A mesh's interpolated normals perturb the surface before any texture.
+  return shadeMaterial(modifier, ray, hit, path, sampler, split, PatternState{{1.f, 1.f, 1.f}, hit.perturbation});
+}
+
+std::int32_t RayEngine::shadingModifier(const SurfaceHit& hit) const {
+  return hit.modifier >= 0 ? hit.modifier : scene_.objects()[static_cast<std::size_t>(hit.object)].modifier;
 }
 
 RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, const SurfaceHit& hit,
@@ -337,7 +343,7 @@ rad::Color RayEngine::ambient(const rad::Color& coef, const SurfaceHit& hit, con
   q.ray_weight = path.weight;
   q.ambient_depth = path.ambient_depth;
   if (!ambient_excluded_.empty()) {
-    const std::int32_t mod = scene_.objects()[static_cast<std::size_t>(hit.object)].modifier;
+    const std::int32_t mod = shadingModifier(hit);
     q.excluded = mod >= 0 && ambient_excluded_[static_cast<std::size_t>(mod)];
   }
   // Captures by reference: lives on the stack for the call, no allocation.

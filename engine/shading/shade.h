@@ -109,6 +109,8 @@ class RayEngine {
 
  private:
   Result shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler, const Split* split) const;
+  // The modifier that shades a hit: a mesh triangle's own material, or the object's.
+  std::int32_t shadingModifier(const SurfaceHit& hit) const;
   // rayshade(): shades the ray with the material reached from object
   // `entry` (a surface's modifier, an alternate, a mixture's side), the
   // patterns on the way included; `incoming` is what patterns before it left.
