@@ -194,10 +194,12 @@ class Linker {
     for (size_t d = 0; d < asts_.size(); ++d) compileBody(static_cast<int32_t>(d));
     linkReferences();
     findReachable();
+    findHostReads();
     reportInvalid();
     checkRecursion();
     computeConstants();
     foldConstantCalls();
+    p_.bytecode_ = lower(p_);
   }
 
  private:
@@ -763,6 +765,14 @@ class Linker {
     for (const auto& [d, where] : roots_) visitDefinition(d, where);
   }
 
+  // The host variables that what the roots use reads.
+  void findHostReads() {
+    p_.host_reads_.assign(p_.host_names_.size(), 0);
+    for (size_t n = 0; n < p_.nodes_.size(); ++n) {
+      if (node_used_[n] != 0 && p_.nodes_[n].op == Op::host) p_.host_reads_[p_.nodes_[n].target] = 1;
+    }
+  }
+
   void visitDefinition(int32_t d, const std::string& where) {
     if (reachable_[d] != 0) return;
     reachable_[d] = 1;
@@ -1004,6 +1014,8 @@ HostId Program::host(std::string_view name) const {
   if (it == host_names_.end()) throw std::out_of_range("cal: no host variable " + std::string(name));
   return HostId{static_cast<int32_t>(it - host_names_.begin())};
 }
+
+bool Program::readsHost(HostId h) const { return host_reads_.at(static_cast<size_t>(h.index)) != 0; }
 
 HostFunctionId Program::hostFunction(std::string_view name) const {
   for (size_t i = 0; i < host_functions_.size(); ++i) {

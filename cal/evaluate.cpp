@@ -1,6 +1,11 @@
-// Evaluation of a linked Program: a recursive walk over its nodes with every
-// name already resolved to an index.
+// Evaluation of a linked Program: its Bytecode (cal/bytecode.h) run on a
+// value stack, and the recursive walk over its nodes (every name already
+// resolved to an index) that does what the bytecode does not: sequences
+// that may reach the depth bound, calls of function parameters, and
+// everything evaluated while the Program is being linked (before it has
+// bytecode).
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -8,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cal/bytecode.h"
 #include "cal/error.h"
 #include "cal/library.h"
 #include "cal/program.h"
@@ -20,6 +26,9 @@ constexpr uint64_t kAlways = std::numeric_limits<uint64_t>::max();
 // The argument counts of built-in and host calls evaluated into a buffer on
 // the stack; longer lists use the heap.
 constexpr int kInlineArgs = 8;
+
+// Room added to the value stack when it grows, so that it seldom does.
+constexpr size_t kStackSlack = 64;
 }  // namespace
 
 Context::Context(const Program& program, int max_depth)
@@ -52,8 +61,12 @@ void Context::setHosts(std::span<const double> values) {
   ++epoch_;
 }
 
-void Context::setArguments(std::span<const double> args) {
-  host_args_.assign(args.begin(), args.end());
+void Context::replaceArguments(std::span<const double> args) {
+  // Most hosts give the same ones again and again (the same bits: -0 is not 0).
+  const auto same = [](double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); };
+  if (!std::equal(args.begin(), args.end(), host_args_.begin(), host_args_.end(), same)) {
+    host_args_.assign(args.begin(), args.end());
+  }
   ++epoch_;
 }
 
@@ -67,7 +80,15 @@ void Context::setHostFunction(HostFunctionId id, HostFunction function) {
 class Evaluator {
  public:
   Evaluator(const Program& program, Context& context)
-      : program_(program), context_(context), nodes_(program.nodes()), kids_(program.kids()) {}
+      : program_(program),
+        context_(context),
+        nodes_(program.nodes()),
+        kids_(program.kids()),
+        code_(program.bytecode()) {}
+
+  // Whether the bytecode runs: the program has it (not while it is being
+  // linked), and the context does not ask for the walk.
+  bool lowered() const { return !code_.body.empty() && !context_.reference_; }
 
   double variable(int32_t def) {
     if (context_.stamp_[def] == context_.epoch_ || context_.stamp_[def] == kAlways) {
@@ -145,6 +166,25 @@ class Evaluator {
   static constexpr uint8_t kRange = 2;
 
   void clearError() const { context_.error_ = 0; }
+
+  // A division by zero: 0, with Radiance's warning.
+  __attribute__((noinline)) double divisionByZero() const {
+    context_.error_ = kRange;
+    return warn(Warning::division_by_zero, "");
+  }
+
+  // x ^ y; a power that is not a finite number (or whose operands set the
+  // error state since it was cleared) gives 0 with a warning.
+  double power(double x, double y) const {
+    const double v = std::pow(x, y);
+    if (context_.error_ == 0 && std::isfinite(v)) return v;
+    return warn(Warning::illegal_power, "");
+  }
+
+  // $n, from the host (0 when it gives none).
+  double channel(int32_t n) const {
+    return context_.channels_.value == nullptr ? 0.0 : context_.channels_.value(context_.channels_.data, n);
+  }
 
   // The end of a built-in's call (named only when it warns) or of a host
   // function's (host >= 0).
@@ -240,7 +280,106 @@ class Evaluator {
       throw std::invalid_argument("cal: not a variable of this program");
     }
     Evaluator evaluator(program, context);
-    return evaluator.variable(def);
+    return evaluator.value(def);
+  }
+
+  // The definition of an expression.
+  static int32_t expressionDefinition(const Program& program, ExpressionId expression) {
+    if (expression.index < 0) throw std::invalid_argument("cal: not an expression of this program");
+    const int32_t def = program.expressionDefinition(expression);
+    if (def < 0) throw std::invalid_argument("cal: the expression is absent");
+    return def;
+  }
+
+  static size_t topExpressions(const Program& program, Context& context, std::span<const ExpressionId> expressions,
+                               std::span<double> values) {
+    if (values.size() < expressions.size()) throw std::invalid_argument("cal: fewer values than expressions");
+    reset(program, context);
+    Evaluator evaluator(program, context);
+    Group group{expressions, values};
+    // Each evaluation that ends leaves no call under way.
+    while (group.done < expressions.size() && !group.stopped) {
+      if (const int32_t seq = evaluator.nextInGroup(group); seq >= 0) {
+        evaluator.run<true>(seq, -1, group.depth, 0, &group);
+      } else if (!group.stopped && group.done < expressions.size()) {
+        // One the bytecode does not run from the top.
+        evaluator.endInGroup(group, evaluator.value(evaluator.groupDefinition(group)), -1);
+      }
+    }
+    return group.done;
+  }
+
+  // Expressions evaluated one after the other in one run of the bytecode
+  // (topExpressions), while each value is a finite number.
+  struct Group {
+    std::span<const ExpressionId> expressions;
+    std::span<double> values;
+    size_t done = 0;      // the finite values given
+    bool stopped = false;  // values[done] is not finite
+    int32_t depth = 0;     // where the next sequence starts
+  };
+
+  int32_t groupDefinition(const Group& g) const {
+    const ExpressionId id = g.expressions[g.done];
+    const auto e = static_cast<size_t>(id.index);
+    const std::vector<int32_t>& definitions = code_.expression;
+    return e < definitions.size() && definitions[e] >= 0 ? definitions[e] : expressionDefinition(program_, id);
+  }
+
+  // Gives the values that are kept; the sequence that evaluates the next
+  // (starting at group.depth), or -1: all are given, or one is not finite,
+  // or the next is not run from the top (value() evaluates it).
+  int32_t nextInGroup(Group& g) {
+    if (!lowered()) return -1;
+    while (g.done < g.expressions.size() && !g.stopped) {
+      const int32_t def = groupDefinition(g);
+      const Bytecode::Top& top = code_.top[static_cast<size_t>(def)];
+      if (top.depth > context_.max_depth_ || kept(def)) return -1;
+      if (!kept(top.keep)) {
+        const Sequence& s = code_.sequences[static_cast<size_t>(top.sequence)];
+        if (s.height > context_.max_depth_ - top.depth) return -1;
+        g.depth = top.depth;
+        return top.sequence;
+      }
+      endInGroup(g, context_.cache_[static_cast<size_t>(top.keep)], -1);
+    }
+    return -1;
+  }
+
+  // The value of the group's next expression; keep: the definition that
+  // keeps it (-1: none).
+  void endInGroup(Group& g, double v, int32_t keep) {
+    if (keep >= 0) {
+      context_.cache_[static_cast<size_t>(keep)] = v;
+      context_.stamp_[static_cast<size_t>(keep)] = context_.epoch_;
+    }
+    g.values[g.done] = v;
+    if (std::isfinite(v)) {
+      ++g.done;
+    } else {
+      g.stopped = true;
+    }
+  }
+
+  // A variable's value, from the top.
+  double value(int32_t def) {
+    if (!lowered()) return variable(def);
+    const Bytecode::Top& top = code_.top[static_cast<size_t>(def)];
+    const auto keep = static_cast<size_t>(top.keep);
+    // (An expression that names a variable at a depth bound of 0 fails at
+    // its own node: by the walk.)
+    if (top.depth > context_.max_depth_ || kept(def)) return variable(def);
+    if (kept(top.keep)) return context_.cache_[keep];
+    const double v = run(top.sequence, -1, top.depth, 0);
+    context_.cache_[keep] = v;
+    context_.stamp_[keep] = context_.epoch_;
+    return v;
+  }
+
+  // Whether a variable's value is kept (for this epoch, or always).
+  bool kept(int32_t def) const {
+    const uint64_t stamp = context_.stamp_[static_cast<size_t>(def)];
+    return stamp == context_.epoch_ || stamp == kAlways;
   }
 
   static double topCall(const Program& program, Context& context, int32_t function, std::span<const double> args) {
@@ -260,7 +399,8 @@ class Evaluator {
     const int32_t frame = evaluator.pushFrame(-1, -1, def.params);
     std::copy(args.begin(), args.end(), context.values_.begin());
     std::fill(context.done_.begin(), context.done_.end(), 1);
-    return evaluator.eval(def.body, frame);
+    if (!evaluator.lowered()) return evaluator.eval(def.body, frame);
+    return evaluator.run(evaluator.code_.body[static_cast<size_t>(function)], frame, 0, 0);
   }
 
   static double topReference(const Program& program, Context& context, FunctionRef ref,
@@ -344,18 +484,13 @@ class Evaluator {
       case Op::div: {
         // Radiance evaluates the divisor first, and not the dividend of 0.
         const double d = eval(k[1], frame);
-        if (d == 0) {
-          context_.error_ = kRange;
-          return warn(Warning::division_by_zero, "");
-        }
+        if (d == 0) return divisionByZero();
         return eval(k[0], frame) / d;
       }
       case Op::pow: {
         clearError();
         const double x = eval(k[0], frame);
-        const double v = std::pow(x, eval(k[1], frame));
-        if (context_.error_ == 0 && std::isfinite(v)) return v;
-        return warn(Warning::illegal_power, "");
+        return power(x, eval(k[1], frame));
       }
       case Op::negate: return -eval(k[0], frame);
       case Op::variable: return variable(node.target);
@@ -367,9 +502,7 @@ class Evaluator {
         clearError();
         return finishLibrary(hostArgument(n, eval(k[0], frame)), Op::host_arg);
       }
-      case Op::channel:
-        return context_.channels_.value == nullptr ? 0.0
-                                                   : context_.channels_.value(context_.channels_.data, node.target);
+      case Op::channel: return channel(node.target);
       case Op::invalid: failInvalid(n);
       case Op::choose:
         clearError();
@@ -409,10 +542,272 @@ class Evaluator {
     return 0;
   }
 
+  // The bytecode. Each run evaluates one sequence whose root is at depth
+  // `depth` + 1, holding its values on the context's stack from `base` on;
+  // anything it evaluates in turn (a variable, a call, an argument) holds
+  // its values above them.
+  // With kGroup, the group's next expressions follow in the same run while
+  // they can (topExpressions).
+  template <bool kGroup = false>
+  double run(int32_t seq, int32_t frame, int32_t depth, size_t base, Group* group = nullptr) {
+    const Sequence& s = code_.sequences[static_cast<size_t>(seq)];
+    if (s.height > context_.max_depth_ - depth) return walkFrom(s.root, frame, depth);
+    std::vector<double>& stack = context_.stack_;
+    // One more than it holds: a call stores the top above its arguments.
+    const size_t need = base + static_cast<size_t>(s.stack) + 1;
+    if (stack.size() < need) stack.resize(need + kStackSlack);
+    double* st = stack.data() + base;
+    // (Read where they are used: most sequences use few of them.)
+    const std::vector<double>& host = context_.host_;
+    std::vector<uint64_t>& stamp = context_.stamp_;
+    std::vector<double>& cache = context_.cache_;
+    const uint64_t& epoch = context_.epoch_;
+    // The top of the stack is kept in `top`, the values below it in
+    // st[1 .. sp - 1] (st[0] takes the empty top of the first push).
+    size_t sp = 0;
+    double top = 0;
+    using Code = cal::Code;
+    for (const Instruction* pc = code_.instructions.data() + s.first;;) {
+      switch (pc->code) {
+        case Code::number:
+          st[sp++] = top;
+          top = pc->k;
+          break;
+        case Code::host:
+          st[sp++] = top;
+          top = host[pc->a];
+          break;
+        case Code::host_mul_k:
+          st[sp++] = top;
+          top = host[pc->a] * pc->k;
+          break;
+        case Code::host_k_mul:
+          st[sp++] = top;
+          top = pc->k * host[pc->a];
+          break;
+        case Code::channel:
+          st[sp++] = top;
+          top = channel(pc->a);
+          break;
+        case Code::variable:
+          st[sp++] = top;
+          if (stamp[pc->a] == epoch) {
+            top = cache[pc->a];
+          } else {
+            top = runVariable(pc->a, depth + pc->b, base + sp);
+            st = stack.data() + base;
+          }
+          break;
+        case Code::cached:
+          if (stamp[pc->b] == epoch) {
+            st[sp++] = top;
+            top = cache[pc->b];
+            pc += pc->a;
+          }
+          break;
+        case Code::store:
+          cache[pc->b] = top;
+          stamp[pc->b] = epoch;
+          break;
+        case Code::param:
+          st[sp++] = top;
+          top = runArgument(frame, pc->a, depth + pc->b, base + sp);
+          st = stack.data() + base;
+          break;
+        case Code::add:
+          top = (0.0 + st[--sp]) + top;
+          break;
+        case Code::sub:
+          top = st[--sp] - top;
+          break;
+        case Code::mul:
+          top = st[--sp] * top;
+          break;
+        case Code::add_k:
+          top = (0.0 + top) + pc->k;
+          break;
+        case Code::sub_k:
+          top = top - pc->k;
+          break;
+        case Code::mul_k:
+          top = top * pc->k;
+          break;
+        case Code::k_add:
+          top = pc->k + top;
+          break;
+        case Code::k_sub:
+          top = pc->k - top;
+          break;
+        case Code::k_mul:
+          top = pc->k * top;
+          break;
+        case Code::negate:
+          top = -top;
+          break;
+        case Code::divisor:
+          if (top == 0) {
+            top = divisionByZero();
+            pc += pc->a;
+          }
+          break;
+        case Code::divide:
+          top = top / st[--sp];
+          break;
+        case Code::k_divide:
+          top = top == 0 ? divisionByZero() : pc->k / top;
+          break;
+        case Code::divide_k:
+          top = top / pc->k;
+          break;
+        case Code::divide_zero:
+          st[sp++] = top;
+          top = divisionByZero();
+          break;
+        case Code::power: {
+          const double x = st[--sp];
+          if (pc->fresh) clearError();
+          top = power(x, top);
+          break;
+        }
+        case Code::power_k:
+          if (pc->fresh) clearError();
+          top = power(top, pc->k);
+          break;
+        case Code::clear:
+          clearError();
+          break;
+        case Code::jump:
+          pc += pc->a;
+          break;
+        case Code::branch: {
+          if (pc->fresh) clearError();
+          const double condition = top;
+          top = st[--sp];
+          if (!(condition > 0)) pc += pc->a;
+          break;
+        }
+        case Code::select: {
+          if (pc->fresh) clearError();
+          const double index = top;
+          const int n = pc->b;
+          const double rounded = index + .5;
+          if (index < -.5 || !(rounded < n)) {
+            context_.error_ = kDomain;
+            top = 0;
+            pc += pc->a;
+          } else if (const int i = static_cast<int>(rounded); i == 0) {
+            top = n - 1;
+            pc += pc->a;
+          } else {
+            top = st[--sp];
+            pc += i - 1;  // onto the jump to choice i
+          }
+          break;
+        }
+        case Code::finish:
+          top = finishLibrary(top, pc->op);
+          break;
+        case Code::library:
+        case Code::host_call: {
+          // The arguments in place, the top stored above the others.
+          st[sp] = top;
+          const int32_t n = pc->a;
+          sp -= static_cast<size_t>(n - 1);
+          if (pc->fresh) clearError();
+          if (pc->code == Code::library) {
+            top = finishLibrary(applyLibrary(pc->op, st + sp, n), pc->op);
+          } else {
+            const int32_t function = nodes_[static_cast<size_t>(pc->b)].target;
+            const std::span<const double> args(st + sp, static_cast<size_t>(n));
+            top = finishLibrary(hostCall(function, pc->b, args), Program::Op::host_call, function);
+          }
+          break;
+        }
+        case Code::unary:
+          if (pc->fresh) clearError();
+          top = finishLibrary(pc->function(top), pc->op);
+          break;
+        case Code::host_arg:
+          if (pc->fresh) clearError();
+          top = finishLibrary(hostArgument(pc->b, top), Program::Op::host_arg);
+          break;
+        case Code::call:
+          st[sp++] = top;
+          top = runCall(pc->b, frame, depth + pc->a, base + sp);
+          st = stack.data() + base;
+          break;
+        case Code::walk:
+          st[sp++] = top;
+          top = walkFrom(pc->b, frame, depth + pc->a - 1);
+          st = stack.data() + base;
+          break;
+        case Code::invalid: failInvalid(pc->b);
+        case Code::ret:
+          if constexpr (kGroup) {
+            const int32_t def = groupDefinition(*group);
+            endInGroup(*group, top, code_.top[static_cast<size_t>(def)].keep);
+            if (const int32_t next = nextInGroup(*group); next >= 0) {
+              const Sequence& n = code_.sequences[static_cast<size_t>(next)];
+              depth = group->depth;
+              if (stack.size() < base + static_cast<size_t>(n.stack) + 1) {
+                stack.resize(base + static_cast<size_t>(n.stack) + 1 + kStackSlack);
+              }
+              st = stack.data() + base;
+              sp = 0;
+              pc = code_.instructions.data() + n.first;
+              continue;  // (not past its first instruction)
+            }
+          }
+          return top;
+        default: __builtin_unreachable();  // (no range check: every code is handled above)
+      }
+      ++pc;
+    }
+  }
+
+  // A variable's value, evaluated and kept for the epoch (its node at `depth`).
+  double runVariable(int32_t def, int32_t depth, size_t base) {
+    auto& stamp = context_.stamp_[static_cast<size_t>(def)];
+    if (stamp == kAlways) return context_.cache_[static_cast<size_t>(def)];
+    const double v = run(code_.body[static_cast<size_t>(def)], -1, depth, base);
+    context_.cache_[static_cast<size_t>(def)] = v;
+    stamp = context_.epoch_;
+    return v;
+  }
+
+  // Argument i of the current call, evaluated in its caller's frame the
+  // first time it is needed.
+  double runArgument(int32_t frame, int32_t i, int32_t depth, size_t base) {
+    const Context::Frame f = context_.frames_[static_cast<size_t>(frame)];
+    const size_t slot = f.values + static_cast<size_t>(i);
+    if (context_.done_[slot] != 0) return context_.values_[slot];
+    const size_t kid = static_cast<size_t>(f.first + i);
+    const int32_t seq = code_.argument[kid];
+    const double v = seq >= 0 ? run(seq, f.caller, depth, base) : walkFrom(kids_[kid], f.caller, depth);
+    context_.values_[slot] = v;
+    context_.done_[slot] = 1;
+    return v;
+  }
+
+  double runCall(int32_t n, int32_t frame, int32_t depth, size_t base) {
+    const Program::Node& node = nodes_[static_cast<size_t>(n)];
+    const int32_t callee = pushFrame(frame, node.first, node.count);
+    const double v = run(code_.body[static_cast<size_t>(node.target)], callee, depth, base);
+    popFrame();
+    return v;
+  }
+
+  // Node n by the walk, in `frame`, the node at depth `depth` + 1.
+  double walkFrom(int32_t n, int32_t frame, int32_t depth) {
+    context_.depth_ = depth;
+    return eval(n, frame);
+  }
+
   const Program& program_;
   Context& context_;
   const std::vector<Program::Node>& nodes_;
   const std::vector<int32_t>& kids_;
+  const Bytecode& code_;
 };
 
 double evaluate(const Program& program, Context& context, VariableId variable) {
@@ -420,10 +815,12 @@ double evaluate(const Program& program, Context& context, VariableId variable) {
 }
 
 double evaluate(const Program& program, Context& context, ExpressionId expression) {
-  if (expression.index < 0) throw std::invalid_argument("cal: not an expression of this program");
-  const int32_t def = program.expressionDefinition(expression);
-  if (def < 0) throw std::invalid_argument("cal: the expression is absent");
-  return Evaluator::topVariable(program, context, def);
+  return Evaluator::topVariable(program, context, Evaluator::expressionDefinition(program, expression));
+}
+
+size_t evaluate(const Program& program, Context& context, std::span<const ExpressionId> expressions,
+                std::span<double> values) {
+  return Evaluator::topExpressions(program, context, expressions, values);
 }
 
 double call(const Program& program, Context& context, FunctionId function, std::span<const double> args) {

@@ -47,7 +47,46 @@ double radianceRand(double x) {
   return x - std::floor(x);
 }
 
+namespace {
+double floorOf(double x) { return std::floor(x); }
+double ceilOf(double x) { return std::ceil(x); }
+double sqrtOf(double x) { return std::sqrt(x); }
+double expOf(double x) { return std::exp(x); }
+double logOf(double x) { return std::log(x); }
+double log10Of(double x) { return std::log10(x); }
+double sinOf(double x) { return std::sin(x); }
+double cosOf(double x) { return std::cos(x); }
+double tanOf(double x) { return std::tan(x); }
+double asinOf(double x) { return std::asin(x); }
+double acosOf(double x) { return std::acos(x); }
+double atanOf(double x) { return std::atan(x); }
+double erfOf(double x) { return std::erf(x); }
+double erfcOf(double x) { return std::erfc(x); }
+}  // namespace
+
+UnaryFunction unaryLibraryFunction(Op op) {
+  switch (op) {
+    case Op::rand: return radianceRand;
+    case Op::floor: return floorOf;
+    case Op::ceil: return ceilOf;
+    case Op::sqrt: return sqrtOf;
+    case Op::exp: return expOf;
+    case Op::log: return logOf;
+    case Op::log10: return log10Of;
+    case Op::sin: return sinOf;
+    case Op::cos: return cosOf;
+    case Op::tan: return tanOf;
+    case Op::asin: return asinOf;
+    case Op::acos: return acosOf;
+    case Op::atan: return atanOf;
+    case Op::erf: return erfOf;
+    case Op::erfc: return erfcOf;
+    default: return nullptr;
+  }
+}
+
 double applyLibrary(Op op, const double* a, int n) {
+  if (const UnaryFunction f = unaryLibraryFunction(op)) return f(a[0]);
   switch (op) {
     case Op::min: {
       // Radiance compares the first with the others from the last down.
@@ -64,22 +103,7 @@ double applyLibrary(Op op, const double* a, int n) {
       }
       return v;
     }
-    case Op::rand: return radianceRand(a[0]);
-    case Op::floor: return std::floor(a[0]);
-    case Op::ceil: return std::ceil(a[0]);
-    case Op::sqrt: return std::sqrt(a[0]);
-    case Op::exp: return std::exp(a[0]);
-    case Op::log: return std::log(a[0]);
-    case Op::log10: return std::log10(a[0]);
-    case Op::sin: return std::sin(a[0]);
-    case Op::cos: return std::cos(a[0]);
-    case Op::tan: return std::tan(a[0]);
-    case Op::asin: return std::asin(a[0]);
-    case Op::acos: return std::acos(a[0]);
-    case Op::atan: return std::atan(a[0]);
     case Op::atan2: return std::atan2(a[0], a[1]);
-    case Op::erf: return std::erf(a[0]);
-    case Op::erfc: return std::erfc(a[0]);
     case Op::noise3: return noise3(a[0], a[1], a[2]);
     case Op::noise3x: return noise3Slope(0, a[0], a[1], a[2]);
     case Op::noise3y: return noise3Slope(1, a[0], a[1], a[2]);

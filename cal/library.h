@@ -31,6 +31,10 @@ enum class Warning : uint8_t { none, division_by_zero, illegal_power, domain, ra
 double applyPure(Op op, const double* operands, int n, Warning& warning);
 // A library function's (min..fnoise3) value as computed, unchecked.
 double applyLibrary(Op op, const double* operands, int n);
+// The one-argument library functions (rand .. erfc, but atan2): what
+// applyLibrary computes for them; nullptr for another op.
+using UnaryFunction = double (*)(double);
+UnaryFunction unaryLibraryFunction(Op op);
 
 // Radiance's rand(x): a value in [0, 1) from a chaotic map of x.
 double radianceRand(double x);

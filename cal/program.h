@@ -29,6 +29,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cal/bytecode.h"
 #include "cal/op.h"
 
 namespace cal {
@@ -93,6 +94,11 @@ class Program {
   FunctionId function(std::string_view name) const;
   HostId host(std::string_view name) const;
   HostFunctionId hostFunction(std::string_view name) const;
+  // Whether anything the expressions, function references and output
+  // columns may evaluate reads host variable h (Program::compile's
+  // programs: anything defined). A host that evaluates only those need not
+  // set the others.
+  bool readsHost(HostId h) const;
   bool hasVariable(std::string_view name) const;
   bool hasFunction(std::string_view name) const;
   // The number of parameters of a function.
@@ -153,8 +159,11 @@ class Program {
   size_t hostFunctionCount() const { return host_functions_.size(); }
   const std::string& hostFunctionName(int32_t i) const { return host_functions_[i].name; }
   int32_t expressionDefinition(ExpressionId e) const { return expressions_.at(e.index).definition; }
+  size_t expressionCount() const { return expressions_.size(); }
   const Callee& callee(FunctionRef f) const { return function_refs_.at(f.index).callee; }
   const std::string& message(int32_t i) const { return messages_[i]; }
+  // The flat form evaluation runs (empty while the program is being linked).
+  const Bytecode& bytecode() const { return bytecode_; }
   // Throws a CalError at a node's place.
   [[noreturn]] void fail(int32_t node, const std::string& reason) const;
 
@@ -182,11 +191,13 @@ class Program {
   std::vector<double> constant_values_;
   std::vector<uint8_t> constant_known_;
   std::vector<std::string> host_names_;
+  std::vector<uint8_t> host_reads_;  // per host variable: readsHost()
   std::vector<HostFunctionInfo> host_functions_;
   std::vector<Expression> expressions_;
   std::vector<Reference> function_refs_;
   std::vector<Output> outputs_;
   std::vector<std::string> messages_;  // of Op::invalid nodes
+  Bytecode bytecode_;
 };
 
 // The bound on nested evaluation (each operator, call and variable is one
@@ -210,8 +221,21 @@ class Context {
   // Sets every host variable at once (values[i] for HostId i; there must be
   // hostCount() of them, else std::invalid_argument); one new epoch.
   void setHosts(std::span<const double> values);
+  // The host variables, to be written in place (each keeps its value until
+  // written again); starts a new evaluation epoch, so it must be called
+  // again before the next change.
+  std::span<double> writeHosts() {
+    ++epoch_;
+    return host_;
+  }
   // Sets the host arguments; starts a new evaluation epoch.
-  void setArguments(std::span<const double> args);
+  void setArguments(std::span<const double> args) {
+    if (args.empty() && host_args_.empty()) {
+      ++epoch_;  // (the common case of none, without a call)
+      return;
+    }
+    replaceArguments(args);
+  }
 
   using HostFunction = cal::HostFunction;
   // Supplies a host function (calling one not supplied is a CalError);
@@ -235,8 +259,15 @@ class Context {
   // Forgets the cached variable values.
   void newEpoch() { ++epoch_; }
 
+  // Evaluates by the recursive walk over the program's nodes instead of its
+  // bytecode: the reference that the bytecode must agree with in every
+  // value, warning and error (slower; for tests that compare the two).
+  void setReferenceEvaluation(bool on) { reference_ = on; }
+
  private:
   friend class Evaluator;
+
+  void replaceArguments(std::span<const double> args);
 
   const Program* program_;
   int max_depth_;
@@ -244,6 +275,7 @@ class Context {
   // Radiance's cal_errno (evaluate.cpp): 0, or the error since the library
   // function or power being evaluated began.
   uint8_t error_ = 0;
+  bool reference_ = false;
   uint64_t epoch_ = 1;
   std::vector<double> host_;
   std::vector<double> host_args_;
@@ -264,6 +296,7 @@ class Context {
   std::vector<double> values_;
   std::vector<uint8_t> done_;
   std::vector<double> scratch_;  // arguments of built-in and host calls
+  std::vector<double> stack_;    // the bytecode's values
 };
 
 // The value of a variable. The context must have been made for this program
@@ -271,6 +304,13 @@ class Context {
 double evaluate(const Program& program, Context& context, VariableId variable);
 // The value of an expression (ProgramBuilder::addExpression).
 double evaluate(const Program& program, Context& context, ExpressionId expression);
+// The values of several expressions, in order, as evaluate() gives them one
+// by one (for less per expression); it stops after the first value that is
+// not a finite number (the hosts' "compute error") and gives the number of
+// finite values before it (expressions.size() when all are). values must be
+// as long as expressions (else std::invalid_argument).
+size_t evaluate(const Program& program, Context& context, std::span<const ExpressionId> expressions,
+                std::span<double> values);
 // Calls a user function with arguments (their count must be its parameter
 // count, and it may not take function parameters, else std::invalid_argument).
 double call(const Program& program, Context& context, FunctionId function,
