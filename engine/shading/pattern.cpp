@@ -35,6 +35,16 @@ constexpr std::array<const char*, kChannelCount> kChannelNames{
     "Dx", "Dy", "Dz", "Nx", "Ny", "Nz", "Px", "Py", "Pz", "T",  "Rdot", "S",  "Tx", "Ty",
     "Tz", "Ix", "Iy", "Iz", "Jx", "Jy", "Jz", "Kx", "Ky", "Kz", "Ts",   "Lu", "Lv"};
 
+// The ray variables a program reads: bit i for channel (host variable) i.
+using ChannelMask = std::uint64_t;
+constexpr ChannelMask kAllChannels = ~ChannelMask{0};
+static_assert(kChannelCount <= 64);
+
+// Whether `reads` has any of the channels first .. first + count - 1.
+constexpr bool readsAny(ChannelMask reads, int first, int count = 1) {
+  return ((reads >> first) & ((ChannelMask{1} << count) - 1)) != 0;
+}
+
 // The visible band Radiance samples spectra over (WLPART[3], WLPART[0]) and
 // its number of samples for a spectral function (MAXCSAMP), at least a
 // twelfth of the band wide (a quarter of a third, with three components).
@@ -589,7 +599,11 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
   }
   for (std::int32_t i = 0; i < n; ++i)
     if (!walked[static_cast<std::size_t>(i)]) entries_[static_cast<std::size_t>(i)].material = at(i).material;
-  if (builder.libraryLoaded()) program_ = std::make_unique<cal::Program>(std::move(builder).build());
+  if (builder.libraryLoaded()) {
+    program_ = std::make_unique<cal::Program>(std::move(builder).build());
+    for (int i = 0; i < kChannelCount; ++i)
+      if (program_->readsHost(cal::HostId{i})) reads_ |= ChannelMask{1} << i;
+  }
   // Which functions take one argument, which three, is known once linked.
   for (Step& s : steps_)
     for (int k = 0; k < s.function_count; ++k) {
@@ -627,30 +641,38 @@ cal::Context& threadContext(const cal::Program& program, std::uint64_t owner) {
   return *tc.context;
 }
 
-// chanvalue(): the ray variables in the function's coordinates.
-void channels(const PatternHit& at, const FunctionTransform& xf, std::array<double, kChannelCount>& c) {
+// chanvalue(): the ray variables in the function's coordinates, those of
+// `reads` (the others are not computed, and keep what c held); the
+// channels it does not compute (function materials') are 0.
+void channels(const PatternHit& at, const FunctionTransform& xf, std::span<double> c,
+              ChannelMask reads = kAllChannels) {
   const Ray& ray = *at.ray;
   const SurfaceHit& hit = *at.hit;
   const auto& m = xf.inverse.m;
   const double sca = xf.inverse.scale;
-  for (int n = 0; n < 3; ++n) {
-    const auto k = static_cast<std::size_t>(n);
-    c[static_cast<std::size_t>(kDx + n)] =
-        (ray.dir_world[0] * m[0][k] + ray.dir_world[1] * m[1][k] + ray.dir_world[2] * m[2][k]) / sca;
-    c[static_cast<std::size_t>(kNx + n)] =
-        (hit.normal_world[0] * m[0][k] + hit.normal_world[1] * m[1][k] + hit.normal_world[2] * m[2][k]) / sca;
-    c[static_cast<std::size_t>(kPx + n)] =
-        hit.point_world[0] * m[0][k] + hit.point_world[1] * m[1][k] + hit.point_world[2] * m[2][k] + m[3][k];
-    c[static_cast<std::size_t>(kTx + n)] = m[3][k];
-    c[static_cast<std::size_t>(kIx + n)] = m[0][k] / sca;
-    c[static_cast<std::size_t>(kJx + n)] = m[1][k] / sca;
-    c[static_cast<std::size_t>(kKx + n)] = m[2][k] / sca;
-  }
-  c[kT] = (at.eye_distance + hit.t) * sca;
-  c[kRdot] = std::clamp(hit.rod(ray), -1.0, 1.0);
-  c[kS] = sca;
-  c[kTs] = (hit.t + at.shadow_distance) * sca;
-  c[kLu] = c[kLv] = 0;
+  const auto set = [&](int first, const auto& value) {
+    if (readsAny(reads, first, 3))
+      for (int n = 0; n < 3; ++n) c[static_cast<std::size_t>(first + n)] = value(static_cast<std::size_t>(n));
+  };
+  set(kDx, [&](std::size_t k) {
+    return (ray.dir_world[0] * m[0][k] + ray.dir_world[1] * m[1][k] + ray.dir_world[2] * m[2][k]) / sca;
+  });
+  set(kNx, [&](std::size_t k) {
+    return (hit.normal_world[0] * m[0][k] + hit.normal_world[1] * m[1][k] + hit.normal_world[2] * m[2][k]) / sca;
+  });
+  set(kPx, [&](std::size_t k) {
+    return hit.point_world[0] * m[0][k] + hit.point_world[1] * m[1][k] + hit.point_world[2] * m[2][k] + m[3][k];
+  });
+  set(kTx, [&](std::size_t k) { return m[3][k]; });
+  set(kIx, [&](std::size_t k) { return m[0][k] / sca; });
+  set(kJx, [&](std::size_t k) { return m[1][k] / sca; });
+  set(kKx, [&](std::size_t k) { return m[2][k] / sca; });
+  if (readsAny(reads, kT)) c[kT] = (at.eye_distance + hit.t) * sca;
+  if (readsAny(reads, kRdot)) c[kRdot] = std::clamp(hit.rod(ray), -1.0, 1.0);
+  if (readsAny(reads, kS)) c[kS] = sca;
+  if (readsAny(reads, kTs)) c[kTs] = (hit.t + at.shadow_distance) * sca;
+  for (std::size_t i = kLu; i < c.size(); ++i)
+    if (readsAny(reads, static_cast<int>(i))) c[i] = 0;
 }
 
 }  // namespace
@@ -676,21 +698,17 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
       break;
   }
   cal::Context& context = threadContext(*program_, id_);
-  std::array<double, kChannelCount> c{};
-  channels(at, s.transform, c);
   context.setArguments(s.args);
-  context.setHosts(c);
+  channels(at, s.transform, context.writeHosts(), reads_);
+  const auto count = static_cast<std::size_t>(s.expression_count);
+  const std::span<const cal::ExpressionId> expressions(s.expressions.data(), count);
+  // A function's values are its expressions'.
+  if (s.source == Step::Source::function)
+    return cal::evaluate(*program_, context, expressions, std::span<double>(v.data(), count)) == count;
   std::array<double, rad::kMaxDataDimensions> coords{};
-  for (int k = 0; k < s.expression_count; ++k) {
-    coords[static_cast<std::size_t>(k)] =
-        cal::evaluate(*program_, context, s.expressions[static_cast<std::size_t>(k)]);
-    if (!std::isfinite(coords[static_cast<std::size_t>(k)])) return false;
-  }
+  if (cal::evaluate(*program_, context, expressions, std::span<double>(coords.data(), count)) != count) return false;
   std::array<double, 3> raw{};
   switch (s.source) {
-    case Step::Source::function:
-      for (int k = 0; k < s.value_count; ++k) v[static_cast<std::size_t>(k)] = coords[static_cast<std::size_t>(k)];
-      return true;
     case Step::Source::data: {
       const std::span<const double> at_coords(coords.data(), static_cast<std::size_t>(s.expression_count));
       for (int k = 0; k < s.value_count; ++k) {

@@ -120,6 +120,7 @@ class Patterns {
   std::vector<Mixture> mixtures_;
   std::vector<std::int32_t> mixture_of_;  // per object: index into mixtures_, or -1
   std::uint64_t id_ = 0;                  // tells this program's per-thread contexts from another's
+  std::uint64_t reads_ = 0;               // the ray variables the program reads (bit i: host variable i)
 };
 
 }  // namespace engine
