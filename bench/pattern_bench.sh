@@ -4,10 +4,13 @@
 # at most 1.2x the plain time), timed for tpict on one thread and, side by
 # side, for real rpict (its own ratio for comparison).
 # Usage: bench/pattern_bench.sh [repeats]   (RADIANCE_BIN=dir with rpict/oconv, or PATH)
+#   TPICT=path          another tpict (e.g. an older build's)
+#   CALLGRIND=1         also count instructions (valgrind --tool=callgrind, one
+#                       run of each at 96x96: repeatable where wall time is not)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 repeats=${1:-3}
-tpict=$here/build/engine/programs/tpict
+tpict=${TPICT:-$here/build/engine/programs/tpict}
 rbin=${RADIANCE_BIN:-$(dirname "$(command -v rpict 2>/dev/null || echo /nonexistent/rpict)")}
 [[ -x $tpict ]] || { echo "build tpict first ($tpict)" >&2; exit 1; }
 have_rpict=0
@@ -73,3 +76,21 @@ for ab in 0 1; do
     "$rp" "$rc" "$rr"
 done
 echo "(best of $repeats runs, wall clock, one thread for tpict)"
+
+if [[ ${CALLGRIND:-0} == 1 ]]; then
+  command -v valgrind > /dev/null || { echo "CALLGRIND=1: valgrind not found" >&2; exit 1; }
+  small="-vp 2 .2 1.5 -vd 0 1 -.1 -vh 70 -vv 55 -x 96 -y 96 -ps 1 -pj 0 -dj 0"
+  instructions() {  # instructions CMD...: the instructions callgrind counts, run in $work
+    (cd "$work" && valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 > /dev/null) |
+      sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+  }
+  printf '\n| -ab | tpict plain (instructions) | tpict colorfunc (instructions) | ratio |\n|---|---|---|---|\n'
+  for ab in 0 1; do
+    # shellcheck disable=SC2086
+    ip=$(instructions "$tpict" -n 1 $small -ab $ab plain.rad)
+    # shellcheck disable=SC2086
+    ic=$(instructions "$tpict" -n 1 $small -ab $ab pattern.rad)
+    printf '| %s | %s | %s | %.3f |\n' "$ab" "$ip" "$ic" "$(awk -v a="$ic" -v b="$ip" 'BEGIN { print a / b }')"
+  done
+  echo "(valgrind --tool=callgrind, 96x96, one thread)"
+fi
