@@ -38,21 +38,8 @@ class Lowering {
     out_.argument.assign(kids_.size(), -1);
     const auto& defs = program_.definitions();
     out_.body.assign(defs.size(), -1);
-    out_.top.assign(defs.size(), {});
     for (size_t d = 0; d < defs.size(); ++d) {
       if (defs[d].body >= 0) out_.body[d] = sequence(defs[d].body);
-    }
-    const auto& known = program_.constantKnown();
-    for (size_t d = 0; d < defs.size(); ++d) {
-      if (defs[d].body < 0) continue;
-      Bytecode::Top& top = out_.top[d];
-      top = {static_cast<int32_t>(d), out_.body[d], 0};
-      const Program::Node& root = node(defs[d].body);
-      const auto target = static_cast<size_t>(root.target);
-      if (defs[d].name.empty() && root.op == Op::variable && (known.empty() || known[target] == 0) &&
-          out_.body[target] >= 0) {
-        top = {root.target, out_.body[target], 1};
-      }
     }
     for (size_t e = 0; e < program_.expressionCount(); ++e) {
       out_.expression.push_back(program_.expressionDefinition(ExpressionId{static_cast<int32_t>(e)}));
@@ -100,6 +87,8 @@ class Lowering {
         case Op::add:
         case Op::sub:
         case Op::mul:
+        case Op::add_number:
+        case Op::mul_number:
         case Op::negate: break;
         case Op::variable: touches = touches || known.empty() || known[static_cast<size_t>(node.target)] == 0; break;
         default: touches = true; break;
@@ -219,6 +208,20 @@ class Lowering {
       case Op::add:
       case Op::sub:
       case Op::mul: arithmetic(b, nd, level); return;
+      case Op::add_number:
+        emit(b, kid(nd, 0), level + 1);
+        add(b, make(Code::add_k, 0, 0, nd.value));
+        return;
+      case Op::mul_number:
+        if (node(kid(nd, 0)).op == Op::host) {
+          reach(b, level + 1);
+          add(b, make(Code::host_mul_k, node(kid(nd, 0)).target, 0, nd.value), 1);
+        } else {
+          emit(b, kid(nd, 0), level + 1);
+          add(b, make(Code::mul_k, 0, 0, nd.value));
+        }
+        return;
+      case Op::host_call_number: add(b, make(Code::host_call_k, nd.target, n, nd.value), 1); return;
       case Op::div: divide(b, nd, level); return;
       case Op::pow: {
         const bool fresh = clearFirst(b, nd);

@@ -67,6 +67,7 @@ enum class Code : uint8_t {
   unary,         // x -> op(x) as `function` computes it, checked (fresh: clears first)
   host_arg,      // x -> arg(x) (node b)
   host_call,     // [a arguments] -> host function of node b, checked
+  host_call_k,   // push host function a of k (node b), checked (clears first)
   call,          // push the call of node b's user function (level a)
   walk,          // push node b's value by the walk (level a)
   invalid,       // throws node b's error
@@ -95,16 +96,6 @@ struct Bytecode {
   std::vector<Sequence> sequences;
   std::vector<int32_t> body;      // per definition: its body's sequence (-1: none)
   std::vector<int32_t> argument;  // per entry of the Program's kids: an argument's sequence (-1: none)
-  // How a variable is evaluated from the top: the definition whose value it
-  // is (itself, or for an expression that names a variable, that variable:
-  // nothing can refer to the expression, so it need not be kept), and that
-  // definition's body and the depth it starts at (0, or 1 below the name).
-  struct Top {
-    int32_t keep = -1;
-    int32_t sequence = -1;
-    int32_t depth = 0;
-  };
-  std::vector<Top> top;          // per definition
   std::vector<int32_t> expression;  // per ExpressionId: its definition (-1: absent)
 };
 

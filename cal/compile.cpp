@@ -51,6 +51,7 @@ struct ProgramBuilder::State {
     std::string context;
     int arity = 0;
     std::string where;
+    bool fewer_allowed = false;
   };
   std::vector<Source> sources;
   std::set<std::pair<std::string, std::string>> loaded;
@@ -103,8 +104,8 @@ ExpressionId ProgramBuilder::addVariableIfDefined(std::string name, std::string 
 }
 
 FunctionRef ProgramBuilder::addFunctionReference(std::string name, std::string context, int arity,
-                                                 std::string where) {
-  state_->references.push_back({std::move(name), std::move(context), arity, std::move(where)});
+                                                 std::string where, bool fewer_allowed) {
+  state_->references.push_back({std::move(name), std::move(context), arity, std::move(where), fewer_allowed});
   return FunctionRef{static_cast<int32_t>(state_->references.size() - 1)};
 }
 
@@ -199,6 +200,14 @@ class Linker {
     checkRecursion();
     computeConstants();
     foldConstantCalls();
+    fuse();
+    // An expression that only names a variable (rcalc's cond, pcomb's ro,
+    // a colorfunc's red) evaluates it directly.
+    for (auto& e : p_.expressions_) {
+      if (e.definition < 0) continue;
+      const Program::Node& body = p_.nodes_[p_.defs_[e.definition].body];
+      if (body.op == Op::variable) e.definition = body.target;
+    }
     p_.bytecode_ = lower(p_);
   }
 
@@ -712,6 +721,9 @@ class Linker {
       Program::Reference out;
       out.where = r.where;
       out.callee.arity = r.arity;
+      out.callee.taken = r.arity;
+      // Whether a callee of `n` parameters can take this reference's values.
+      const auto fits = [&](int n) { return n == r.arity || (r.fewer_allowed && n >= 0 && n < r.arity); };
       const std::string context = canonicalContext(r.context);
       const auto fail = [&](const std::string& reason) { throw CalError(r.where, 0, 0, reason); };
       const auto wrong = [&](const std::string& takes) {
@@ -721,7 +733,8 @@ class Linker {
         const Program::Definition& def = p_.defs_[*d];
         if (!def.is_function) fail("'" + r.name + "' is a variable, not a function");
         if (r.arity == kOwnArity) out.callee.arity = def.params;
-        else if (def.params != r.arity) wrong(plural(def.params, "argument"));
+        else if (!fits(def.params)) wrong(plural(def.params, "argument"));
+        out.callee.taken = def.params;
         if (std::any_of(def.function_params.begin(), def.function_params.end(), [](int32_t a) { return a >= 0; })) {
           fail("'" + r.name + "' takes a function as an argument");
         }
@@ -731,15 +744,18 @@ class Linker {
       } else if (const std::optional<int32_t> h = findHost(host_function_index_, r.name, context)) {
         const int arity = p_.host_functions_[*h].arity;
         if (r.arity == kOwnArity) out.callee.arity = arity;
-        else if (arity >= 0 && arity != r.arity) wrong(plural(arity, "argument"));
+        else if (arity >= 0 && !fits(arity)) wrong(plural(arity, "argument"));
+        out.callee.taken = arity >= 0 ? arity : out.callee.arity;
         out.callee.kind = Program::Callee::Kind::host;
         out.callee.index = *h;
       } else if (const Builtin* b = findBuiltin(r.name)) {
         const int want = r.arity != kOwnArity ? r.arity : b->max_args < 0 ? b->min_args : b->max_args;
         out.callee.arity = want;
-        if (want < b->min_args || (b->max_args >= 0 && want > b->max_args)) {
+        out.callee.taken = want;
+        if (want < b->min_args || (b->max_args >= 0 && want > b->max_args && !r.fewer_allowed)) {
           wrong(b->max_args < 0 ? "at least " + plural(b->min_args, "argument") : plural(b->min_args, "argument"));
         }
+        if (b->max_args >= 0) out.callee.taken = std::min(want, b->max_args);
         out.callee.kind = Program::Callee::Kind::builtin;
         out.callee.op = b->op;
       } else {
@@ -765,11 +781,18 @@ class Linker {
     for (const auto& [d, where] : roots_) visitDefinition(d, where);
   }
 
-  // The host variables that what the roots use reads.
+  // The host variables that what the roots use reads, and the host
+  // functions it calls (the references' too).
   void findHostReads() {
     p_.host_reads_.assign(p_.host_names_.size(), 0);
+    p_.host_calls_.assign(p_.host_functions_.size(), 0);
     for (size_t n = 0; n < p_.nodes_.size(); ++n) {
-      if (node_used_[n] != 0 && p_.nodes_[n].op == Op::host) p_.host_reads_[p_.nodes_[n].target] = 1;
+      if (node_used_[n] == 0) continue;
+      if (p_.nodes_[n].op == Op::host) p_.host_reads_[p_.nodes_[n].target] = 1;
+      if (p_.nodes_[n].op == Op::host_call) p_.host_calls_[p_.nodes_[n].target] = 1;
+    }
+    for (const Program::Reference& r : p_.function_refs_) {
+      if (r.callee.kind == Program::Callee::Kind::host) p_.host_calls_[r.callee.index] = 1;
     }
   }
 
@@ -932,6 +955,30 @@ class Linker {
     }
   }
 
+  // Sums and products with a number, and host calls of a number, become
+  // one node (fewer evaluation steps; the same arithmetic).
+  void fuse() {
+    for (Program::Node& node : p_.nodes_) {
+      if (node.op != Op::add && node.op != Op::mul && node.op != Op::host_call) continue;
+      if (node.op == Op::host_call) {
+        if (node.count == 1 && isNumber(p_.kids_[node.first])) {
+          node.op = Op::host_call_number;
+          node.value = p_.nodes_[p_.kids_[node.first]].value;
+          node.count = 0;
+        }
+        continue;
+      }
+      int32_t* k = p_.kids_.data() + node.first;
+      const bool left = isNumber(k[0]);
+      const bool right = isNumber(k[1]);
+      if (left == right) continue;  // both numbers cannot be: they were folded
+      node.value = p_.nodes_[left ? k[0] : k[1]].value;
+      if (left) std::swap(k[0], k[1]);
+      node.count = 1;
+      node.op = node.op == Op::add ? Op::add_number : Op::mul_number;
+    }
+  }
+
   Program& p_;
   const ProgramBuilder::State& st_;
   bool check_everything_;
@@ -1016,6 +1063,10 @@ HostId Program::host(std::string_view name) const {
 }
 
 bool Program::readsHost(HostId h) const { return host_reads_.at(static_cast<size_t>(h.index)) != 0; }
+
+bool Program::callsHostFunction(HostFunctionId f) const {
+  return host_calls_.at(static_cast<size_t>(f.index)) != 0;
+}
 
 HostFunctionId Program::hostFunction(std::string_view name) const {
   for (size_t i = 0; i < host_functions_.size(); ++i) {

@@ -47,18 +47,9 @@ Context::Context(const Program& program, int max_depth)
   }
 }
 
-void Context::set(HostId id, double value) {
-  host_.at(static_cast<size_t>(id.index)) = value;
-  ++epoch_;
-}
-
-void Context::setHosts(std::span<const double> values) {
-  if (values.size() != host_.size()) {
-    throw std::invalid_argument("cal: " + std::to_string(values.size()) + " host values for " +
-                                std::to_string(host_.size()) + " host variables");
-  }
-  std::copy(values.begin(), values.end(), host_.begin());
-  ++epoch_;
+void Context::badHostCount(size_t given) const {
+  throw std::invalid_argument("cal: " + std::to_string(given) + " host values for " + std::to_string(host_.size()) +
+                              " host variables");
 }
 
 void Context::replaceArguments(std::span<const double> args) {
@@ -252,6 +243,23 @@ class Evaluator {
     return finishLibrary(applyLibrary(op, a, node.count), op);
   }
 
+  // A host function of one argument (pcomb's ri(n), Radiance's arg-like
+  // functions): no argument buffer.
+  __attribute__((noinline)) double hostCallOne(int32_t n, int32_t frame) {
+    const Program::Node& node = nodes_[n];
+    clearError();
+    const double a = eval(kids_[node.first], frame);
+    const double v = hostCall(node.target, n, std::span<const double>(&a, 1));
+    return finishLibrary(v, Program::Op::host_call, node.target);
+  }
+
+  __attribute__((noinline)) double hostCallNumber(int32_t n) {
+    const Program::Node& node = nodes_[n];
+    clearError();
+    const double v = hostCall(node.target, n, std::span<const double>(&node.value, 1));
+    return finishLibrary(v, Program::Op::host_call, node.target);
+  }
+
   // A call of a function parameter: its value is the id of the function the
   // caller passed (compile.cpp), a definition or a built-in, whose argument
   // count the compiler has checked.
@@ -283,6 +291,20 @@ class Evaluator {
     return evaluator.value(def);
   }
 
+  static double topExpression(const Program& program, Context& context, ExpressionId expression) {
+    reset(program, context);
+    Evaluator evaluator(program, context);
+    // (An expression's definition is always a variable's.)
+    return evaluator.value(evaluator.definitionOf(expression));
+  }
+
+  // The definition of an expression, from the bytecode's table when there.
+  int32_t definitionOf(ExpressionId id) const {
+    const auto e = static_cast<size_t>(id.index);
+    const std::vector<int32_t>& definitions = code_.expression;
+    return e < definitions.size() && definitions[e] >= 0 ? definitions[e] : expressionDefinition(program_, id);
+  }
+
   // The definition of an expression.
   static int32_t expressionDefinition(const Program& program, ExpressionId expression) {
     if (expression.index < 0) throw std::invalid_argument("cal: not an expression of this program");
@@ -300,10 +322,11 @@ class Evaluator {
     // Each evaluation that ends leaves no call under way.
     while (group.done < expressions.size() && !group.stopped) {
       if (const int32_t seq = evaluator.nextInGroup(group); seq >= 0) {
-        evaluator.run<true>(seq, -1, group.depth, 0, &group);
+        evaluator.run<true>(seq, -1, 0, 0, &group);
       } else if (!group.stopped && group.done < expressions.size()) {
-        // One the bytecode does not run from the top.
-        evaluator.endInGroup(group, evaluator.value(evaluator.groupDefinition(group)), -1);
+        // One the bytecode does not run from the top (the walk does).
+        const int32_t def = evaluator.groupDefinition(group);
+        evaluator.endInGroup(group, evaluator.value(def), -1);
       }
     }
     return group.done;
@@ -314,34 +337,26 @@ class Evaluator {
   struct Group {
     std::span<const ExpressionId> expressions;
     std::span<double> values;
-    size_t done = 0;      // the finite values given
+    size_t done = 0;       // the finite values given
     bool stopped = false;  // values[done] is not finite
-    int32_t depth = 0;     // where the next sequence starts
   };
 
-  int32_t groupDefinition(const Group& g) const {
-    const ExpressionId id = g.expressions[g.done];
-    const auto e = static_cast<size_t>(id.index);
-    const std::vector<int32_t>& definitions = code_.expression;
-    return e < definitions.size() && definitions[e] >= 0 ? definitions[e] : expressionDefinition(program_, id);
-  }
+  // The definition of the group's next expression.
+  int32_t groupDefinition(const Group& g) const { return definitionOf(g.expressions[g.done]); }
 
   // Gives the values that are kept; the sequence that evaluates the next
-  // (starting at group.depth), or -1: all are given, or one is not finite,
-  // or the next is not run from the top (value() evaluates it).
+  // one, or -1: all are given, or one is not finite, or the next is not
+  // run by the bytecode from the top (value() evaluates it).
   int32_t nextInGroup(Group& g) {
     if (!lowered()) return -1;
     while (g.done < g.expressions.size() && !g.stopped) {
       const int32_t def = groupDefinition(g);
-      const Bytecode::Top& top = code_.top[static_cast<size_t>(def)];
-      if (top.depth > context_.max_depth_ || kept(def)) return -1;
-      if (!kept(top.keep)) {
-        const Sequence& s = code_.sequences[static_cast<size_t>(top.sequence)];
-        if (s.height > context_.max_depth_ - top.depth) return -1;
-        g.depth = top.depth;
-        return top.sequence;
+      if (!kept(def)) {
+        const int32_t seq = code_.body[static_cast<size_t>(def)];
+        if (code_.sequences[static_cast<size_t>(seq)].height > context_.max_depth_) return -1;
+        return seq;
       }
-      endInGroup(g, context_.cache_[static_cast<size_t>(top.keep)], -1);
+      endInGroup(g, context_.cache_[static_cast<size_t>(def)], -1);
     }
     return -1;
   }
@@ -364,16 +379,8 @@ class Evaluator {
   // A variable's value, from the top.
   double value(int32_t def) {
     if (!lowered()) return variable(def);
-    const Bytecode::Top& top = code_.top[static_cast<size_t>(def)];
-    const auto keep = static_cast<size_t>(top.keep);
-    // (An expression that names a variable at a depth bound of 0 fails at
-    // its own node: by the walk.)
-    if (top.depth > context_.max_depth_ || kept(def)) return variable(def);
-    if (kept(top.keep)) return context_.cache_[keep];
-    const double v = run(top.sequence, -1, top.depth, 0);
-    context_.cache_[keep] = v;
-    context_.stamp_[keep] = context_.epoch_;
-    return v;
+    if (kept(def)) return context_.cache_[static_cast<size_t>(def)];
+    return runVariable(def, 0, 0);
   }
 
   // Whether a variable's value is kept (for this epoch, or always).
@@ -409,6 +416,9 @@ class Evaluator {
     if (static_cast<int32_t>(args.size()) != callee.arity) {
       throw std::invalid_argument("cal: the function reference takes " + std::to_string(callee.arity) +
                                   " arguments");
+    }
+    if (callee.taken >= 0 && static_cast<size_t>(callee.taken) < args.size()) {
+      args = args.first(static_cast<size_t>(callee.taken));
     }
     if (callee.kind == Program::Callee::Kind::definition) return topCall(program, context, callee.index, args);
     reset(program, context);
@@ -450,24 +460,19 @@ class Evaluator {
     program_.fail(n, program_.message(nodes_[n].target));
   }
 
-  // Counts the levels of nesting, throwing beyond the context's bound.
-  class DepthGuard {
-   public:
-    DepthGuard(Evaluator& e, int32_t n) : context_(e.context_) {
-      if (++context_.depth_ > context_.max_depth_) e.failDepth(n);
-    }
-    ~DepthGuard() { --context_.depth_; }
-    DepthGuard(const DepthGuard&) = delete;
-    DepthGuard& operator=(const DepthGuard&) = delete;
-
-   private:
-    Context& context_;
-  };
-
-  // One level of the walk; the common cases are in this one function (no
-  // helpers per child) so that each level costs one stack frame.
+  // One level of the walk: counts the levels of nesting, throwing beyond
+  // the context's bound (after a throw the count is reset by the next
+  // top-level evaluation, so no cleanup is needed on the way out).
   double eval(int32_t n, int32_t frame) {
-    const DepthGuard guard(*this, n);
+    if (++context_.depth_ > context_.max_depth_) failDepth(n);
+    const double v = evalNode(n, frame);
+    --context_.depth_;
+    return v;
+  }
+
+  // The common cases are in this one function (no helpers per child) so
+  // that each level costs one stack frame.
+  __attribute__((always_inline)) double evalNode(int32_t n, int32_t frame) {
     const Program::Node& node = nodes_[n];
     const int32_t* k = kids_.data() + node.first;
     using Op = Program::Op;
@@ -481,6 +486,9 @@ class Evaluator {
       }
       case Op::sub: return eval(k[0], frame) - eval(k[1], frame);
       case Op::mul: return eval(k[0], frame) * eval(k[1], frame);
+      case Op::add_number: return (0.0 + eval(k[0], frame)) + node.value;
+      case Op::mul_number: return eval(k[0], frame) * node.value;
+      case Op::host_call_number: return hostCallNumber(n);
       case Op::div: {
         // Radiance evaluates the divisor first, and not the dividend of 0.
         const double d = eval(k[1], frame);
@@ -530,6 +538,8 @@ class Evaluator {
         return finishLibrary(applyLibrary(node.op, &x, 1), node.op);
       }
       case Op::host_call:
+        if (node.count == 1) return hostCallOne(n, frame);
+        return eagerCall(n, frame, node.op);
       case Op::min:
       case Op::max:
       case Op::atan2:
@@ -731,6 +741,12 @@ class Evaluator {
           if (pc->fresh) clearError();
           top = finishLibrary(hostArgument(pc->b, top), Program::Op::host_arg);
           break;
+        case Code::host_call_k:
+          st[sp++] = top;
+          clearError();
+          top = finishLibrary(hostCall(pc->a, pc->b, std::span<const double>(&pc->k, 1)), Program::Op::host_call,
+                              pc->a);
+          break;
         case Code::call:
           st[sp++] = top;
           top = runCall(pc->b, frame, depth + pc->a, base + sp);
@@ -744,11 +760,9 @@ class Evaluator {
         case Code::invalid: failInvalid(pc->b);
         case Code::ret:
           if constexpr (kGroup) {
-            const int32_t def = groupDefinition(*group);
-            endInGroup(*group, top, code_.top[static_cast<size_t>(def)].keep);
+            endInGroup(*group, top, groupDefinition(*group));
             if (const int32_t next = nextInGroup(*group); next >= 0) {
               const Sequence& n = code_.sequences[static_cast<size_t>(next)];
-              depth = group->depth;
               if (stack.size() < base + static_cast<size_t>(n.stack) + 1) {
                 stack.resize(base + static_cast<size_t>(n.stack) + 1 + kStackSlack);
               }
@@ -815,7 +829,7 @@ double evaluate(const Program& program, Context& context, VariableId variable) {
 }
 
 double evaluate(const Program& program, Context& context, ExpressionId expression) {
-  return Evaluator::topVariable(program, context, Evaluator::expressionDefinition(program, expression));
+  return Evaluator::topExpression(program, context, expression);
 }
 
 size_t evaluate(const Program& program, Context& context, std::span<const ExpressionId> expressions,

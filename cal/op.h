@@ -18,6 +18,11 @@ enum class Op : uint8_t {
   channel,         // $N: an input column, from the host
   host_call,       // a call of a function the host supplies
   invalid,         // an undefined name or a wrong call, reported if reachable
+  // Fused forms made after linking (Linker::fuse): one operand is the node's
+  // value instead of a child.
+  add_number,        // child + value (a sum, from 0 as Radiance's)
+  mul_number,        // child * value
+  host_call_number,  // a host function of one argument, the value
   choose, select,  // choose is if(); both evaluate only the branch taken
   min, max,
   rand, floor, ceil, sqrt, exp, log, log10, sin, cos, tan, asin, acos, atan, atan2,

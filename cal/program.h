@@ -99,6 +99,8 @@ class Program {
   // programs: anything defined). A host that evaluates only those need not
   // set the others.
   bool readsHost(HostId h) const;
+  // The same for a host function: whether anything may call it.
+  bool callsHostFunction(HostFunctionId f) const;
   bool hasVariable(std::string_view name) const;
   bool hasFunction(std::string_view name) const;
   // The number of parameters of a function.
@@ -145,7 +147,8 @@ class Program {
     enum class Kind : uint8_t { definition, builtin, host } kind = Kind::definition;
     Op op = Op::number;  // builtin
     int32_t index = -1;  // definition or host function
-    int32_t arity = 0;
+    int32_t arity = 0;   // the values a call gives
+    int32_t taken = 0;   // the first of them the callee takes (fewer_allowed)
   };
 
   const std::vector<Node>& nodes() const { return nodes_; }
@@ -192,6 +195,7 @@ class Program {
   std::vector<uint8_t> constant_known_;
   std::vector<std::string> host_names_;
   std::vector<uint8_t> host_reads_;  // per host variable: readsHost()
+  std::vector<uint8_t> host_calls_;  // per host function: callsHostFunction()
   std::vector<HostFunctionInfo> host_functions_;
   std::vector<Expression> expressions_;
   std::vector<Reference> function_refs_;
@@ -215,12 +219,20 @@ class Context {
  public:
   explicit Context(const Program& program, int max_depth = kDefaultMaxDepth);
 
-  // Sets a host variable (0 until set); starts a new evaluation epoch.
-  void set(HostId id, double value);
+  // Sets a host variable (0 until set; the id must be this program's);
+  // starts a new evaluation epoch.
+  void set(HostId id, double value) {
+    host_[static_cast<size_t>(id.index)] = value;
+    ++epoch_;
+  }
   double get(HostId id) const { return host_.at(static_cast<size_t>(id.index)); }
   // Sets every host variable at once (values[i] for HostId i; there must be
   // hostCount() of them, else std::invalid_argument); one new epoch.
-  void setHosts(std::span<const double> values);
+  void setHosts(std::span<const double> values) {
+    if (values.size() != host_.size()) badHostCount(values.size());
+    for (size_t i = 0; i < values.size(); ++i) host_[i] = values[i];
+    ++epoch_;
+  }
   // The host variables, to be written in place (each keeps its value until
   // written again); starts a new evaluation epoch, so it must be called
   // again before the next change.
@@ -266,6 +278,7 @@ class Context {
 
  private:
   friend class Evaluator;
+  [[noreturn]] void badHostCount(size_t given) const;
 
   void replaceArguments(std::span<const double> args);
 

@@ -19,11 +19,14 @@ constexpr std::array kSupported{
     Type::trans,   Type::glow,    Type::source, Type::light,    Type::illum,    Type::spotlight, Type::mirror,
     Type::brightfunc, Type::colorfunc, Type::texfunc, Type::mixfunc, Type::brightdata, Type::colordata,
     Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
-    Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata,
+    Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
+    Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
 };
 
-rad::Color colorOf(const parser::Object& o) {
-  return {static_cast<float>(o.reals[0]), static_cast<float>(o.reals[1]), static_cast<float>(o.reals[2])};
+// The colour in real arguments first .. first + 2.
+rad::Color colorOf(const parser::Object& o, std::size_t first = 0) {
+  return {static_cast<float>(o.reals[first]), static_cast<float>(o.reals[first + 1]),
+          static_cast<float>(o.reals[first + 2])};
 }
 
 [[noreturn]] void fail(const parser::Scene& scene, const parser::Object& o, const std::string& what) {
@@ -42,8 +45,75 @@ std::int32_t alternateOf(const parser::Scene& scene, const parser::Object& o) {
   return material == parser::kVoid ? kVoidAlternate : material;
 }
 
-MaterialParams decode(const parser::Scene& scene, const parser::Object& o) {
+// plasfunc, metfunc, transfunc: 2+ brdf funcfile [transform], 0, 4+ (6+ for
+// transfunc) red green blue rspec [trans tspec] A..; the data kinds' strings
+// are 3+n+ brdf datafile funcfile x1 .. xn [transform] (m_brdf2's checks).
+FunctionMaterial decodeFunction(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
+  FunctionMaterial m;
+  m.kind = o.type == Type::metfunc || o.type == Type::metdata       ? FunctionMaterial::Kind::metal
+           : o.type == Type::transfunc || o.type == Type::transdata ? FunctionMaterial::Kind::trans
+                                                                     : FunctionMaterial::Kind::plastic;
+  const bool trans = m.kind == FunctionMaterial::Kind::trans;
+  const bool data = parser::typeInfo(o.type).flags & parser::kData;
+  if (o.strings.size() < (data ? 4u : 2u) || o.reals.size() < (trans ? 6u : 4u)) fail(scene, o, "bad # arguments");
+  m.color = colorOf(o);
+  m.specularity = o.reals[3];
+  if (trans) {
+    m.transmissivity = o.reals[4] * (1.0 - m.specularity);
+    m.trans_specular = m.transmissivity * o.reals[5];
+  }
+  m.args = o.reals;
+  const std::size_t file_arg = data ? 2 : 1;
+  const std::string context = functions.functionFile(o, file_arg);
+  m.transform = functions.transform(o, file_arg);
+  if (data) {
+    m.data = functions.dataFile(o, 1);
+    const auto dimensions = static_cast<std::size_t>(m.data->dimensions());
+    if (o.strings.size() < 3 + dimensions)
+      fail(scene, o, "bad # arguments: a coordinate function for each of the data file's " +
+                         std::to_string(dimensions) + " dimensions");
+    for (std::size_t i = 0; i < dimensions; ++i) m.coordinates[i] = functions.function(o, 3 + i, context, 4);
+  }
+  m.brdf = functions.function(o, 0, context, data ? 5 : 4);
+  return m;
+}
+
+// BRTDfunc: 10+ rrefl grefl brefl rtrns gtrns btrns rbrtd gbrtd bbrtd funcfile
+// [transform], 0, 9+ front, back and transmitted diffuse colours, A10..
+BrtdfMaterial decodeBrtdf(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
+  if (o.strings.size() < 10 || o.reals.size() < 9) fail(scene, o, "bad # arguments");
+  BrtdfMaterial m;
+  m.front_diffuse = colorOf(o, 0);
+  m.back_diffuse = colorOf(o, 3);
+  m.transmitted_diffuse = colorOf(o, 6);
+  m.args = o.reals;
+  const std::string context = functions.functionFile(o, 9);
+  m.transform = functions.transform(o, 9);
+  for (std::size_t i = 0; i < 3; ++i) {
+    m.reflection[i] = functions.expression(o, i, context);
+    m.transmission[i] = functions.expression(o, 3 + i, context);
+    m.transparent |= o.strings[3 + i] != "0";
+    const std::string_view name = o.strings[6 + i];
+    m.zero[i] = name == "0";
+    for (std::size_t j = 0; j < i && !m.zero[i] && m.same[i] < 0; ++j)
+      if (o.strings[6 + j] == name) m.same[i] = static_cast<std::int8_t>(j);
+    if (!m.zero[i] && m.same[i] < 0) m.directional[i] = functions.function(o, 6 + i, context, 4);
+  }
+  m.directional_given = !o.strings[6].empty() && o.strings[6].front() != '0';
+  return m;
+}
+
+MaterialParams decode(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
   switch (o.type) {
+    case Type::plasfunc:
+    case Type::metfunc:
+    case Type::transfunc:
+    case Type::plasdata:
+    case Type::metdata:
+    case Type::transdata:
+      return decodeFunction(scene, o, functions);
+    case Type::BRTDfunc:
+      return decodeBrtdf(scene, o, functions);
     case Type::plastic:
     case Type::metal:
     case Type::trans: {
@@ -110,15 +180,22 @@ MaterialParams decode(const parser::Scene& scene, const parser::Object& o) {
 
 }  // namespace
 
-std::vector<MaterialParams> buildMaterials(const parser::Scene& scene) {
+std::vector<MaterialParams> buildMaterials(const parser::Scene& scene, FunctionCompiler& functions) {
   if (auto message = scene.firstUnsupported(kSupported)) throw parser::SceneError(*message);
   const auto& objects = scene.objects();
   std::vector<MaterialParams> table(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const parser::Object& o = objects[i];
-    if (parser::isMaterial(o.type)) table[i] = decode(scene, o);
+    if (parser::isMaterial(o.type)) table[i] = decode(scene, o, functions);
   }
   return table;
+}
+
+bool isTransparent(const MaterialParams& m) {
+  if (std::holds_alternative<GlassMaterial>(m)) return true;
+  if (const auto* n = std::get_if<NormalMaterial>(&m)) return n->has_transmission;
+  if (const auto* b = std::get_if<BrtdfMaterial>(&m)) return b->transparent;
+  return false;
 }
 
 }  // namespace engine

@@ -97,11 +97,11 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Texturin
   double rod = hit.rod(ray);
   Vec3 normal = hit.normal_world;
   if (rod < 0 && !options_.back_faces_visible) return passThrough(ray, hit, path, sampler, split);
+  if (capture(split, ray, hit, path)) return {};
   // Patterns see the surface as it is; a back side is then turned to face
   // the ray, perturbation and all (flipsurface()).
   PatternState pattern = texture(tx, ray, hit, path);
   if (rod < 0) normal = -normal, rod = -rod, pattern.perturbation = -pattern.perturbation;
-  if (capture(split, ray, hit, path)) return {};
   // Each component's random stream at a first hit (the ray's own below it).
   Sampler spec_storage = sampler, gloss_storage = sampler, diffuse_storage = sampler, direct_storage = sampler;
   Sampler& spec_stream = componentStream(split, ComponentId::indirect_specular, sampler, spec_storage);
@@ -130,31 +130,17 @@ RayEngine::Result RayEngine::shadeNormal(const NormalMaterial& m, const Texturin
 // Pure specular transmission: one straight-through ray (shadow rays too).
 void RayEngine::normalSpecularTransmission(const NormalHit& n, const Path& path, Sampler& sampler,
                                            const Split* split, Accum& acc, double& distance) const {
-  rad::Color coef = scaled(n.color, n.tspec);
-  noteCoefficient(split, ComponentId::indirect_specular, coef);
-  Path child;
-  if (computes(split, ComponentId::indirect_specular) &&
-      spawn(path, n.hit.t, RayKind::trans, &coef, child, sampler)) {
-    routeNoise(split, ComponentId::indirect_specular, child);
-    const Result r = traceRay(continuation(n.ray, n.hit, n.transmitted_dir), child, sampler, nullptr);
-    acc.add(ComponentId::indirect_specular, mul(r.color, coef));
-    if (n.tspec >= 1.0 - kTiny) distance = n.hit.t + r.distance;
-  }
+  const auto r = specularChild(ComponentId::indirect_specular, RayKind::trans, scaled(n.color, n.tspec),
+                               continuation(n.ray, n.hit, n.transmitted_dir), n.hit, path, sampler, split, acc);
+  if (r && n.tspec >= 1.0 - kTiny) distance = n.hit.t + r->traced.distance;
 }
 
 // Pure specular reflection: one mirror ray.
 void RayEngine::normalSpecularReflection(const NormalHit& n, const Path& path, Sampler& sampler,
                                          const Split* split, Accum& acc) const {
-  rad::Color coef = n.specular_color;
-  noteCoefficient(split, ComponentId::indirect_specular, coef);
-  Path child;
-  if (computes(split, ComponentId::indirect_specular) &&
-      spawn(path, n.hit.t, RayKind::reflected, &coef, child, sampler)) {
-    routeNoise(split, ComponentId::indirect_specular, child);
-    const Vec3 dir = (n.v + 2.0 * n.pdot * n.normal).normalized();
-    const Result r = traceRay(rayFrom(n.hit.point_world, dir), child, sampler, nullptr);
-    acc.add(ComponentId::indirect_specular, mul(r.color, coef));
-  }
+  const Vec3 dir = (n.v + 2.0 * n.pdot * n.normal).normalized();
+  specularChild(ComponentId::indirect_specular, RayKind::reflected, n.specular_color, rayFrom(n.hit.point_world, dir),
+                n.hit, path, sampler, split, acc);
 }
 
 // Rough specular: importance-sampled rays (gaussamp, scene-format.md §4.1.1),
@@ -287,12 +273,9 @@ rad::Color RayEngine::normalSourceCoefficient(const NormalHit& n, const Vec3& l,
   return out;
 }
 
-// The direct light, with the source coefficients above. At a first hit the
-// shadow-test threshold (-dt) sees the direct light only, so that the direct
-// component does not depend on the others.
+// The direct light, with the source coefficients above.
 void RayEngine::normalDirect(const NormalHit& n, const Path& path, Sampler& sampler, const Split* split,
                              Accum& acc) const {
-  if (split && !split->wants(ComponentId::direct)) return;
   struct Context {
     const RayEngine* engine;
     const NormalHit* hit;
@@ -302,15 +285,7 @@ void RayEngine::normalDirect(const NormalHit& n, const Path& path, Sampler& samp
                                         const auto* x = static_cast<const Context*>(c);
                                         return x->engine->normalSourceCoefficient(*x->hit, l, omega);
                                       }};
-  Path here = path;
-  here.eye_distance += n.hit.t;
-  if (!split) {
-    direct(n.hit.point_world, n.normal, here, acc, sampler, coefficient);
-    return;
-  }
-  Accum own{{}, split};
-  direct(n.hit.point_world, n.normal, here, own, sampler, coefficient);
-  acc.total += own.total;
+  directAt(n.hit, n.normal, path, sampler, split, acc, coefficient);
 }
 
 }  // namespace engine

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -17,6 +18,7 @@
 #include "rad/picture.h"
 #include "rad/picture_data.h"
 #include "rad/raypath.h"
+#include "rad/spectral_picture.h"
 #include "rad/spectrum.h"
 #include "rad/text_layout.h"
 
@@ -26,14 +28,18 @@ namespace {
 using parser::Type;
 
 // The ray variables every function sees, in the order of Radiance's
-// channels ($1..$27 in func.c): what Patterns supplies as host variables.
+// channels ($1..$27 in func.c), then the variables function materials set
+// (setbrdfunc(); 0 for patterns): what Patterns supplies as host variables.
 enum Channel : int {
   kDx, kDy, kDz, kNx, kNy, kNz, kPx, kPy, kPz, kT, kRdot, kS, kTx, kTy, kTz,
-  kIx, kIy, kIz, kJx, kJy, kJz, kKx, kKy, kKz, kTs, kLu, kLv, kChannelCount
+  kIx, kIy, kIz, kJx, kJy, kJz, kKx, kKy, kKz, kTs, kLu, kLv,
+  kNxP, kNyP, kNzP, kRdotP, kCrP, kCgP, kCbP, kChannelCount
 };
 constexpr std::array<const char*, kChannelCount> kChannelNames{
-    "Dx", "Dy", "Dz", "Nx", "Ny", "Nz", "Px", "Py", "Pz", "T",  "Rdot", "S",  "Tx", "Ty",
-    "Tz", "Ix", "Iy", "Iz", "Jx", "Jy", "Jz", "Kx", "Ky", "Kz", "Ts",   "Lu", "Lv"};
+    "Dx", "Dy", "Dz", "Nx", "Ny", "Nz", "Px",  "Py",    "Pz",  "T",   "Rdot", "S",
+    "Tx", "Ty", "Tz", "Ix", "Iy", "Iz", "Jx",  "Jy",    "Jz",  "Kx",  "Ky",   "Kz",
+    "Ts", "Lu", "Lv", "NxP", "NyP", "NzP", "RdotP", "CrP", "CgP", "CbP"};
+static_assert(kChannelCount == Patterns::kHostCount);
 
 // The ray variables a program reads: bit i for channel (host variable) i.
 using ChannelMask = std::uint64_t;
@@ -117,7 +123,9 @@ std::string readWhole(const std::string& path) {
 // expressions give, a text's glyphs, a constant) and what they do.
 struct Patterns::Step {
   enum class Kind : std::uint8_t { brightness, color, texture, pattern_mixture, material_mixture };
-  enum class Source : std::uint8_t { function, data, picture, text, constant, spectral_function, spectral_data };
+  enum class Source : std::uint8_t {
+    function, data, picture, text, constant, spectral_function, spectral_data, spectral_picture
+  };
   Kind kind = Kind::brightness;
   Source source = Source::function;
   // function: the values; data, picture: the coordinates (a picture's u, v).
@@ -125,7 +133,8 @@ struct Patterns::Step {
   std::int8_t expression_count = 0;
   std::int8_t value_count = 1;  // 1 (brightness, mixture coefficient) or 3
   // data: one set per value (the same set may repeat); picture: one set of
-  // three channels.
+  // three channels; spectral_data, spectral_picture: one set, its last axis
+  // the wavelength.
   std::array<const rad::DataSet*, 3> data{};
   // Applied to what data and pictures give (none: the values themselves);
   // per value, whether it takes one argument (that value's channel, or the
@@ -149,7 +158,7 @@ struct Patterns::Step {
   std::int32_t fore_first = 0, fore_count = 0, back_first = 0, back_count = 0;
 };
 
-namespace {
+namespace pattern_detail {
 
 // Collects everything the scene's functions need, then compiles it once.
 class Builder {
@@ -164,6 +173,10 @@ class Builder {
     if (!found) throw rad::IoError("cannot find function file \"rayinit.cal\" (searched " + function_path_ + ")");
     cal_.addSource({*found, readWhole(*found), ""});
     for (const char* name : kChannelNames) cal_.addHostVariable(name);
+    // rtrace's photometry functions (source.cal names them).
+    cal_.addHostFunction("source_corr", 2);
+    cal_.addHostFunction("source_theta", 1);
+    cal_.addHostFunction("source_phi", 1);
   }
   bool libraryLoaded() const { return library_loaded_; }
 
@@ -200,8 +213,9 @@ class Builder {
   cal::ExpressionId expression(const parser::Object& o, std::size_t arg, const std::string& context) {
     return cal_.addExpression(std::string(o.strings[arg]), context, describe(scene_, o));
   }
-  cal::FunctionRef function(const parser::Object& o, std::size_t arg, const std::string& context, int arity) {
-    return cal_.addFunctionReference(std::string(o.strings[arg]), context, arity, describe(scene_, o));
+  cal::FunctionRef function(const parser::Object& o, std::size_t arg, const std::string& context, int arity,
+                            bool fewer_allowed = false) {
+    return cal_.addFunctionReference(std::string(o.strings[arg]), context, arity, describe(scene_, o), fewer_allowed);
   }
 
   // A file the primitive names, found along the function path.
@@ -222,6 +236,12 @@ class Builder {
     const std::string path = find(o, name, "picture file");
     auto& slot = pictures_[path];
     if (!slot) slot = load(o, [&] { return rad::pictureData(rad::readPictureFile(path), path); });
+    return slot;
+  }
+  const rad::DataSet* spectralPicture(const parser::Object& o, std::string_view name) {
+    const std::string path = find(o, name, "hyperspectral picture");
+    auto& slot = spectral_pictures_[path];
+    if (!slot) slot = load(o, [&] { return rad::spectralPictureData(rad::readSpectralPictureFile(path), path); });
     return slot;
   }
   std::shared_ptr<const rad::Font> font(const parser::Object& o, std::string_view name) {
@@ -265,11 +285,36 @@ class Builder {
   cal::ProgramBuilder cal_;
   bool library_loaded_ = false;
   std::unordered_map<std::string, bool> loaded_;
-  std::unordered_map<std::string, const rad::DataSet*> data_files_, pictures_;
+  std::unordered_map<std::string, const rad::DataSet*> data_files_, pictures_, spectral_pictures_;
   std::unordered_map<std::string, std::shared_ptr<const rad::Font>> fonts_;
 };
 
-}  // namespace
+}  // namespace pattern_detail
+
+using pattern_detail::Builder;
+
+std::string FunctionCompiler::functionFile(const parser::Object& o, std::size_t file_arg) {
+  return builder_->loadFunctionFile(o, file_arg);
+}
+
+FunctionTransform FunctionCompiler::transform(const parser::Object& o, std::size_t file_arg) {
+  return builder_->transformOf(o, file_arg + 1);
+}
+
+cal::ExpressionId FunctionCompiler::expression(const parser::Object& o, std::size_t arg, const std::string& context) {
+  builder_->loadLibrary();
+  return builder_->expression(o, arg, context);
+}
+
+cal::FunctionRef FunctionCompiler::function(const parser::Object& o, std::size_t arg, const std::string& context,
+                                            int given) {
+  builder_->loadLibrary();
+  return builder_->function(o, arg, context, given, true);
+}
+
+const rad::DataSet* FunctionCompiler::dataFile(const parser::Object& o, std::size_t arg) {
+  return builder_->dataFile(o, o.strings[arg]);
+}
 
 bool Patterns::handles(Type t) {
   switch (t) {
@@ -277,7 +322,7 @@ bool Patterns::handles(Type t) {
     case Type::brightdata: case Type::colordata: case Type::texdata: case Type::mixdata:
     case Type::colorpict: case Type::mixpict:
     case Type::brighttext: case Type::colortext: case Type::mixtext:
-    case Type::spectrum: case Type::specfile: case Type::specfunc: case Type::specdata:
+    case Type::spectrum: case Type::specfile: case Type::specfunc: case Type::specdata: case Type::specpict:
       return true;
     default:
       return false;
@@ -288,7 +333,8 @@ Patterns::~Patterns() = default;
 Patterns::Patterns(Patterns&&) noexcept = default;
 Patterns& Patterns::operator=(Patterns&&) noexcept = default;
 
-Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
+Patterns::Patterns(const parser::Scene& scene, const std::string& function_path,
+                   const std::function<void(FunctionCompiler&)>& materials)
     : scene_(&scene), id_(next_patterns_id.fetch_add(1)) {
   const auto& objects = scene.objects();
   const auto n = static_cast<std::int32_t>(objects.size());
@@ -299,6 +345,10 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
 
   storage_ = std::make_unique<Storage>();
   Builder builder(scene, function_path, *storage_);
+  if (materials) {
+    FunctionCompiler compiler(builder);
+    materials(compiler);
+  }
   std::vector<std::int32_t> step_of(objects.size(), -1);
   std::vector<char> walked(objects.size(), 0);
   std::vector<char> reaches(objects.size(), 0);  // 1: no, 2: yes (mixture sides reach a material)
@@ -370,9 +420,12 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
       s.expression_count = static_cast<std::int8_t>(count);
       s.transform = builder.transformOf(o, first + count);
     };
+    // A fixed number of values is passed as Radiance's funvalue() passes
+    // them: a function of fewer parameters takes the first (genssky's sky
+    // gives specpict rayinit.cal's noop).
     const auto function = [&](std::size_t arg, int arity) {
       const auto k = static_cast<std::size_t>(s.function_count++);
-      s.functions[k] = builder.function(o, arg, context, arity);
+      s.functions[k] = builder.function(o, arg, context, arity, arity != cal::kOwnArity);
       s.own_arity[k] = arity == cal::kOwnArity;
       s.function_arg[k] = static_cast<std::int8_t>(arg);
     };
@@ -383,6 +436,13 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         if (s.data[k]->dimensions() != s.data[0]->dimensions()) fail(scene, o, "dimension error");
       }
       return static_cast<std::size_t>(s.data[0]->dimensions());
+    };
+    // colorpict and mixpict: the picture (4th), file (5th), u and v (6th, 7th).
+    const auto picture_source = [&] {
+      need(7);
+      s.source = Step::Source::picture;
+      s.data[0] = builder.picture(o, o.strings[3]);
+      function_file(4), expressions(5, 2);
     };
     switch (o.type) {
       case Type::brightfunc:  // value file xf
@@ -429,20 +489,15 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         break;
       }
       case Type::colorpict:  // rfunc gfunc bfunc picture file u v xf
-        need(7);
-        s.source = Step::Source::picture;
-        s.data[0] = builder.picture(o, o.strings[3]);
-        function_file(4), expressions(5, 2);
+        picture_source();
         for (std::size_t k = 0; k < 3; ++k) function(k, cal::kOwnArity);
         s.kind = Step::Kind::color;
         s.value_count = 3;
         s.one_takes_own_channel = true;
         break;
       case Type::mixpict:  // fore back func picture file u v xf
-        need(7);
-        s.source = Step::Source::picture;
-        s.data[0] = builder.picture(o, o.strings[3]);
-        function_file(4), expressions(5, 2), function(2, cal::kOwnArity);
+        picture_source();
+        function(2, cal::kOwnArity);
         s.kind = mix;
         break;
       case Type::brighttext:  // font textfile | font . words..; A R D fg bg [spacing]
@@ -521,6 +576,13 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
         s.kind = Step::Kind::color;
         break;
       }
+      case Type::specpict:  // func picture file u v xf
+        need(5);
+        s.source = Step::Source::spectral_picture;
+        s.data[0] = builder.spectralPicture(o, o.strings[1]);
+        function_file(2), expressions(3, 2), function(0, 2);
+        s.kind = Step::Kind::color;
+        break;
       default:
         fail(scene, o, "type not supported yet");
     }
@@ -603,6 +665,9 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path)
     program_ = std::make_unique<cal::Program>(std::move(builder).build());
     for (int i = 0; i < kChannelCount; ++i)
       if (program_->readsHost(cal::HostId{i})) reads_ |= ChannelMask{1} << i;
+    // The photometry functions read the ray variables themselves.
+    for (const char* f : {"source_corr", "source_theta", "source_phi"})
+      if (program_->callsHostFunction(program_->hostFunction(f))) reads_ = kAllChannels;
   }
   // Which functions take one argument, which three, is known once linked.
   for (Step& s : steps_)
@@ -626,20 +691,105 @@ const Patterns::Mixture* Patterns::mixture(std::int32_t material) const {
 
 namespace {
 
-// The calling thread's evaluation context for one Patterns.
+// The calling thread's evaluation context for one Patterns, what it was
+// last set up for (a MaterialScope's token, 0 for anything else) and the
+// warnings its evaluations have given.
 struct ThreadContext {
   std::uint64_t owner = 0;
   std::unique_ptr<cal::Context> context;
+  std::uint64_t bound = 0;
+  std::uint64_t next_token = 0;
+  mutable std::uint64_t warnings = 0;
+  // What the photometry functions read: the evaluation's ray variables,
+  // the ray's own cosine and the primitive's real arguments.
+  const double* channels = nullptr;
+  double rod = 0;
+  std::span<const double> args;
 };
 
-cal::Context& threadContext(const cal::Program& program, std::uint64_t owner) {
+// func.c's source_corr(v, kind): v (times A1 when there are several real
+// arguments) over the emitter's projected area seen along D: 0 none, 1 a flat
+// emitter, 2 a box of sides A2 A3 A4, 3 the same seen from nearby, 4 a
+// cylinder of diameter A2 and height A3. NaN (a compute error) for a kind it
+// does not know or missing arguments.
+double sourceCorrection(const ThreadContext& tc, std::span<const double> a) {
+  const double* c = tc.channels;
+  const auto& r = tc.args;
+  double v = a[0];
+  if (r.size() > 1) v *= r[0];
+  if (v <= 0) return 0;
+  const auto arg = [&](std::size_t i) { return r[i - 1]; };
+  switch (static_cast<int>(a[1] + .5)) {
+    case 0: return v;
+    case 1: return v / tc.rod;
+    case 2:
+      if (r.size() < 4) break;
+      return v / (std::abs(c[kDx]) * arg(3) * arg(4) + std::abs(c[kDy]) * arg(2) * arg(4) +
+                  std::abs(c[kDz]) * arg(2) * arg(3));
+    case 3: {
+      if (r.size() < 4) break;
+      const double ts = c[kTs];
+      double den = 0;
+      const std::array<std::array<std::size_t, 3>, 3> sides{{{2, 3, 4}, {3, 2, 4}, {4, 2, 3}}};
+      for (int k = 0; k < 3; ++k) {
+        const auto& [own, a1, a2] = sides[static_cast<std::size_t>(k)];
+        const double d = std::abs(c[kPx + k] - c[kDx + k] * ts) - arg(own) * .5;
+        if (d > 0) den += d * arg(a1) * arg(a2);
+      }
+      return v * ts / den;
+    }
+    case 4: {
+      if (r.size() < 3) break;
+      const double dz = std::min(c[kDz], 1.0 - 1e-6);
+      return v / (arg(2) * arg(3) * std::sqrt(1 - dz * dz) + .25 * kPi * arg(2) * arg(2) * std::abs(dz));
+    }
+    default: break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// source_theta(): the angle in degrees from the function's -z axis to -D.
+double sourceTheta(const ThreadContext& tc) {
+  const double dz = tc.channels[kDz];
+  return dz >= 1 ? 0 : dz <= -1 ? 180 : 180 / kPi * std::acos(dz);
+}
+
+// source_phi(symmetry): the azimuth of -D from +x towards +y in degrees,
+// folded for quadrilateral (90) or bilateral (180) symmetry, or whole (360).
+double sourcePhi(const ThreadContext& tc, double symmetry) {
+  double angle = 180 / kPi * std::atan2(-tc.channels[kDy], -tc.channels[kDx]);
+  if (angle < 0) angle += 360;
+  switch (static_cast<int>(symmetry + .5)) {
+    case 90:
+      if (angle >= 180) angle -= 180;
+      return angle < 90 ? angle : 180 - angle;
+    case 180: return angle < 180 ? angle : 360 - angle;
+    case 360: return angle;
+    default: return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+ThreadContext& threadState(const cal::Program& program, std::uint64_t owner) {
   thread_local ThreadContext tc;
   if (tc.owner != owner) {
     tc.context = std::make_unique<cal::Context>(program, kPatternMaxDepth);
+    tc.context->setWarnings({&tc, [](const void* data, std::string_view) {
+                               ++static_cast<const ThreadContext*>(data)->warnings;
+                             }});
+    tc.context->setHostFunction(program.hostFunction("source_corr"),
+                                {&tc, [](const void* d, std::span<const double> a) { return sourceCorrection(*static_cast<const ThreadContext*>(d), a); }});
+    tc.context->setHostFunction(program.hostFunction("source_theta"),
+                                {&tc, [](const void* d, std::span<const double>) { return sourceTheta(*static_cast<const ThreadContext*>(d)); }});
+    tc.context->setHostFunction(program.hostFunction("source_phi"),
+                                {&tc, [](const void* d, std::span<const double> a) { return sourcePhi(*static_cast<const ThreadContext*>(d), a[0]); }});
+    // (The context's host variables stay where they are.)
+    tc.channels = tc.context->writeHosts().data();
     tc.owner = owner;
+    tc.bound = 0;
   }
-  return *tc.context;
+  return tc;
 }
+
 
 // chanvalue(): the ray variables in the function's coordinates, those of
 // `reads` (the others are not computed, and keep what c held); the
@@ -697,14 +847,21 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
     default:
       break;
   }
-  cal::Context& context = threadContext(*program_, id_);
+  ThreadContext& tc = threadState(*program_, id_);
+  tc.bound = 0;
+  cal::Context& context = *tc.context;
   context.setArguments(s.args);
   channels(at, s.transform, context.writeHosts(), reads_);
+  tc.rod = at.hit->rod(*at.ray), tc.args = s.args;
+  // A warning on the way (a division by zero, a function's argument out of
+  // its domain) is a compute error too, as errno makes it in rpict.
+  const std::uint64_t warned = tc.warnings;
   const auto count = static_cast<std::size_t>(s.expression_count);
   const std::span<const cal::ExpressionId> expressions(s.expressions.data(), count);
   // A function's values are its expressions'.
   if (s.source == Step::Source::function)
-    return cal::evaluate(*program_, context, expressions, std::span<double>(v.data(), count)) == count;
+    return cal::evaluate(*program_, context, expressions, std::span<double>(v.data(), count)) == count &&
+           tc.warnings == warned;
   std::array<double, rad::kMaxDataDimensions> coords{};
   if (cal::evaluate(*program_, context, expressions, std::span<double>(coords.data(), count)) != count) return false;
   std::array<double, 3> raw{};
@@ -736,12 +893,19 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
       const rad::Color rgb = rad::spectrumToRgb(std::span<const float>(samples.data(), static_cast<std::size_t>(n)),
                                                 s.band_low, s.band_high);
       for (std::size_t k = 0; k < 3; ++k) v[k] = rgb[static_cast<int>(k)];
-      return true;
+      return tc.warnings == warned;
     }
-    case Step::Source::spectral_data: {
+    case Step::Source::spectral_data:
+    case Step::Source::spectral_picture: {
+      // A picture is looked up at (v, u), its vertical first, and its
+      // spectrum taken at the grid's own wavelengths.
+      const bool picture = s.source == Step::Source::spectral_picture;
+      const std::array<double, 2> vu{coords[1], coords[0]};
       const rad::DataSet spectrum = rad::dataVector(
-          *s.data[0], std::span<const double>(coords.data(), static_cast<std::size_t>(s.expression_count)));
-      const rad::SpectrumSamples samples = rad::sampleSpectrum(spectrum);
+          *s.data[0], picture ? std::span<const double>(vu)
+                              : std::span<const double>(coords.data(), static_cast<std::size_t>(s.expression_count)));
+      const rad::SpectrumSamples samples = rad::sampleSpectrum(
+          spectrum, picture ? rad::SpectrumValues::points : rad::SpectrumValues::interpolated);
       std::vector<float> values(samples.values.size());
       for (std::size_t i = 0; i < values.size(); ++i) {
         const std::array<double, 2> args{samples.values[i], samples.wavelengths[i]};
@@ -751,7 +915,7 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
       }
       const rad::Color rgb = rad::spectrumToRgb(values, samples.first_edge_nm, samples.last_edge_nm);
       for (std::size_t k = 0; k < 3; ++k) v[k] = rgb[static_cast<int>(k)];
-      return true;
+      return tc.warnings == warned;
     }
     default:
       return false;
@@ -764,7 +928,7 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
     v[kk] = cal::call(*program_, context, s.functions[kk], args);
     if (!std::isfinite(v[kk])) return false;
   }
-  return true;
+  return tc.warnings == warned;
 }
 
 void Patterns::applyStep(const Step& s, const PatternHit& at, PatternState& state) const {
@@ -807,6 +971,46 @@ void Patterns::applyStep(const Step& s, const PatternHit& at, PatternState& stat
 double Patterns::mixtureCoefficient(const Mixture& m, const PatternHit& at) const {
   std::array<double, 3> v{};
   return values(steps_[static_cast<std::size_t>(m.step)], at, v) ? v[0] : -1.0;
+}
+
+Patterns::MaterialScope Patterns::materialScope(const PatternHit& at, const FunctionTransform& xf,
+                                                std::span<const double> args, const MaterialVariables& v) const {
+  MaterialScope scope;
+  scope.patterns_ = this;
+  scope.args_ = args;
+  channels(at, xf, scope.hosts_);
+  const Vec3 n = functionDirection(xf, v.perturbed_normal_world);
+  scope.hosts_[kNxP] = n[0];
+  scope.hosts_[kNyP] = n[1];
+  scope.hosts_[kNzP] = n[2];
+  scope.hosts_[kRdotP] = v.perturbed_dot;
+  for (int i = 0; i < 3; ++i) scope.hosts_[static_cast<std::size_t>(kCrP + i)] = v.color[i];
+  scope.token_ = ++threadState(*program_, id_).next_token;
+  return scope;
+}
+
+void Patterns::MaterialScope::bind() {
+  ThreadContext& tc = threadState(*patterns_->program_, patterns_->id_);
+  if (tc.bound == token_) return;
+  tc.context->setArguments(args_);
+  tc.context->setHosts(hosts_);
+  tc.bound = token_;
+}
+
+double Patterns::MaterialScope::value(cal::ExpressionId e) {
+  bind();
+  ThreadContext& tc = threadState(*patterns_->program_, patterns_->id_);
+  const std::uint64_t before = tc.warnings;
+  const double v = cal::evaluate(*patterns_->program_, *tc.context, e);
+  return tc.warnings == before && std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
+}
+
+double Patterns::MaterialScope::call(cal::FunctionRef f, std::span<const double> values) {
+  bind();
+  ThreadContext& tc = threadState(*patterns_->program_, patterns_->id_);
+  const std::uint64_t before = tc.warnings;
+  const double v = cal::call(*patterns_->program_, *tc.context, f, values);
+  return tc.warnings == before && std::isfinite(v) ? v : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace engine
