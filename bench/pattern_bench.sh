@@ -5,12 +5,14 @@
 # side, for real rpict (its own ratio for comparison).
 # Usage: bench/pattern_bench.sh [repeats]   (RADIANCE_BIN=dir with rpict/oconv, or PATH)
 #   TPICT=path          another tpict (e.g. an older build's)
+#   RES=n               the pictures' size (default 512: n x n)
 #   CALLGRIND=1         also count instructions (valgrind --tool=callgrind, one
 #                       run of each at 96x96: repeatable where wall time is not)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 repeats=${1:-3}
-tpict=${TPICT:-$here/build/engine/programs/tpict}
+tpict=$(realpath "${TPICT:-$here/build/engine/programs/tpict}")
+res=${RES:-512}
 rbin=${RADIANCE_BIN:-$(dirname "$(command -v rpict 2>/dev/null || echo /nonexistent/rpict)")}
 [[ -x $tpict ]] || { echo "build tpict first ($tpict)" >&2; exit 1; }
 have_rpict=0
@@ -54,7 +56,7 @@ best_time() {  # best_time CMD...: best wall seconds of $repeats runs, run in $w
   echo "$best"
 }
 
-view="-vp 2 .2 1.5 -vd 0 1 -.1 -vh 70 -vv 55 -x 512 -y 512 -ps 1 -pj 0 -dj 0"
+view="-vp 2 .2 1.5 -vd 0 1 -.1 -vh 70 -vv 55 -x $res -y $res -ps 1 -pj 0 -dj 0"
 printf '| -ab | tpict plain (s) | tpict colorfunc (s) | ratio | rpict plain (s) | rpict colorfunc (s) | ratio |\n|---|---|---|---|---|---|---|\n'
 for ab in 0 1; do
   # shellcheck disable=SC2086

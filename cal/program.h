@@ -6,8 +6,10 @@
 //
 // Every name is resolved when the program is built (to a definition, a
 // parameter, a host variable or function, or a built-in), so evaluation does
-// no lookup by name. A Program is immutable afterwards, and any number of
-// threads may evaluate it at once, each with its own Context.
+// no lookup by name, and the program is lowered to a flat bytecode
+// (cal/bytecode.h) that evaluation runs. A Program is immutable afterwards,
+// and any number of threads may evaluate it at once, each with its own
+// Context.
 //
 // Caching: a variable's value is computed once per "evaluation epoch" of its
 // Context and reused until the host changes a host variable or the host
