@@ -29,7 +29,7 @@ Ray down(double x, double y) {
 
 TEST(MeshGeometry, GridHitsEverywhereWithItsUv) {
   // tex.obj: the unit square in 4 x 4 quads, u = 2x, v = y; moved up by 1.
-  const parser::Scene s = sceneOf("void mesh grid 4 tex.rtm -t 0 0 1\n0\n0\n");
+  const parser::Scene s = sceneOf("void mesh grid 5 tex.rtm -t 0 0 1\n0\n0\n");
   const SceneGeometry g = SceneGeometry::build(s);
   const std::int32_t uvmat = s.mesh(0)->first_material + [&] {
     const auto& mats = s.mesh(0)->file->materials;
@@ -62,7 +62,7 @@ TEST(MeshGeometry, GridHitsEverywhereWithItsUv) {
 }
 
 TEST(MeshGeometry, OwnModifierOverridesTheTriangles) {
-  const parser::Scene s = sceneOf("void plastic p 0 0 5 .5 .5 .5 0 0\np mesh grid 4 tex.rtm -s 2\n0\n0\n");
+  const parser::Scene s = sceneOf("void plastic p 0 0 5 .5 .5 .5 0 0\np mesh grid 3 tex.rtm -s 2\n0\n0\n");
   const auto h = SceneGeometry::build(s).intersect(down(1.1, 1.3));
   ASSERT_TRUE(h);
   EXPECT_EQ(h->object, 1);
