@@ -294,7 +294,8 @@ std::int32_t encodeDirection(const std::array<double, 3>& unit) {
   std::array<int, 3> c{};
   for (std::size_t i = 0; i < 3; ++i) {
     if (unit[i] < 0) code |= kNegX << i;
-    c[i] = static_cast<int>(std::abs(unit[i]) * kDirScale + .5);
+    // A fused multiply-add, as Radiance's build (-mfma) compiles it.
+    c[i] = static_cast<int>(std::fma(std::abs(unit[i]), kDirScale, .5));
   }
   if (!(c[0] | c[1] | c[2])) return 0;
   // The first fraction is the smaller of x and y; the second the smaller of

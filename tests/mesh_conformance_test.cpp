@@ -58,7 +58,7 @@ TEST_P(MeshConformance, MatchesRpict) {
   EXPECT_GE(within5, s.rpict_within5 - 0.01) << text;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, MeshConformance, ::testing::Values(Scene{"meshes", 1.0}),
+INSTANTIATE_TEST_SUITE_P(Scenes, MeshConformance, ::testing::Values(Scene{"meshes", 1.0}, Scene{"joined", 1.0}),
                          [](const ::testing::TestParamInfo<Scene>& i) { return i.param.name; });
 
 }  // namespace
