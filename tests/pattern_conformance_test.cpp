@@ -8,57 +8,26 @@
 // hdrcmp.py's, as pcompare prints them.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <string>
 
-#include "tests/conformance_support.h"
+#include "tests/rpict_conformance.h"
 
 namespace {
 
-namespace fs = std::filesystem;
+using conformance::RpictScene;
 
-struct Scene {
-  const char* name;
-  double rpict_within5;  // rpict -u+ against the reference (make_references.sh; the lowest of three runs)
-};
-
-void PrintTo(const Scene& s, std::ostream* os) { *os << s.name; }
-
-
-
-class PatternConformance : public ::testing::TestWithParam<Scene> {};
+class PatternConformance : public ::testing::TestWithParam<RpictScene> {};
 
 TEST_P(PatternConformance, MatchesRpict) {
-  const Scene s = GetParam();
-  const fs::path data = fs::path(CAPICT_SOURCE_DIR) / "tests" / "data" / "patterns";
-  const fs::path out = fs::temp_directory_path() /
-                       ("tpict_pattern_" + std::string(s.name) + "_" + std::to_string(::getpid()) + ".hdr");
-  // RAYPATH unset: the scene's folder, then the toolchain's own library.
-  const std::string render = "cd '" + data.string() + "' && env -u RAYPATH '" + TPICT_PATH +
-                             "' -vp 2 .2 1.8 -vd 0 1 -.35 -vh 75 -vv 65 -x 200 -y 200 -ab 0 -av .02 .02 .02"
-                             " -ps 1 -pj 0 -dj 0 " + s.name + ".rad > '" + out.string() + "'";
-  ASSERT_EQ(std::system(render.c_str()), 0) << render;
-  const std::string text = conformance::commandOutput(std::string("'") + PCOMPARE_PATH + "' '" + out.string() + "' '" +
-                               (data / (std::string(s.name) + "_rpict.hdr")).string() + "'");
-  fs::remove(out);
-  const double mean_ratio = conformance::field(text, "mean_ratio");
-  const double within5 = conformance::field(text, "within0.05");
-  std::printf("%s: mean_ratio=%.4f within5=%.4f (pass >= %.4f)\n", s.name, mean_ratio, within5,
-              s.rpict_within5 - 0.01);
-  RecordProperty("mean_ratio", std::to_string(mean_ratio));
-  RecordProperty("within5", std::to_string(within5));
-  EXPECT_NEAR(mean_ratio, 1.0, 0.01) << text;
-  EXPECT_GE(within5, s.rpict_within5 - 0.01) << text;
+  conformance::expectMatchesRpict(std::filesystem::path(CAPICT_SOURCE_DIR) / "tests" / "data" / "patterns", GetParam(),
+                                  "-vp 2 .2 1.8 -vd 0 1 -.35 -vh 75 -vv 65 -x 200 -y 200 -ab 0 -av .02 .02 .02 -ps 1 -pj 0 -dj 0",
+                                  TPICT_PATH, PCOMPARE_PATH);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PatternConformance,
-                         ::testing::Values(Scene{"functions", 0.9781}, Scene{"data", 0.9750}, Scene{"luminaire", 1.0},
-                                           Scene{"materials", 1.0}, Scene{"materialdata", 1.0},
-                                           Scene{"spectral", 1.0}),
-                         [](const ::testing::TestParamInfo<Scene>& i) { return i.param.name; });
+                         ::testing::Values(RpictScene{"functions", 0.9781}, RpictScene{"data", 0.9750}, RpictScene{"luminaire", 1.0},
+                                           RpictScene{"materials", 1.0}, RpictScene{"materialdata", 1.0},
+                                           RpictScene{"spectral", 1.0}),
+                         [](const ::testing::TestParamInfo<RpictScene>& i) { return i.param.name; });
 
 }  // namespace
