@@ -1,0 +1,114 @@
+#include "octree/oconv.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "octree/builder.h"
+#include "octree/octree_writer.h"
+#include "octree/scene_shapes.h"
+#include "parser/error.h"
+#include "parser/scene.h"
+#include "rad/header.h"
+
+namespace octree {
+
+namespace {
+
+// oconv's margin around the scene's bounding box (OMARGIN).
+constexpr double kMargin = 10 * kTiny;
+// oconv records at most this many scene files (MAXOBJFIL).
+constexpr std::size_t kMaxFiles = 255;
+
+// The cube oconv puts around a bounding box.
+Cube cubeAround(Box box) {
+  Cube c;
+  if (box.empty()) return c;
+  for (int i = 0; i < 3; ++i) {
+    box.min[i] -= kMargin;
+    box.max[i] += kMargin;
+  }
+  for (int i = 0; i < 3; ++i)
+    if (box.max[i] - box.min[i] > c.size) c.size = box.max[i] - box.min[i];
+  for (int i = 0; i < 3; ++i) c.origin[i] = (box.max[i] + box.min[i] - c.size) * .5;
+  return c;
+}
+
+}  // namespace
+
+OconvOutput runOconv(const OconvOptions& opt, const parser::CommandContext& commands) {
+  OconvOutput out;
+  if (!opt.input_octree.empty()) throw rad::FormatError("-i (adding to an octree) is not supported yet");
+  Cube cube;
+  if (opt.bounds) {
+    const auto& b = *opt.bounds;
+    for (int i = 0; i < 3; ++i) cube.origin[i] = b[i] - kMargin;
+    cube.size = b[3] + 2 * kMargin;
+  }
+
+  // Read the scene: files in order, "-" standard input, "!cmd" a command's output.
+  parser::Scene scene;
+  parser::ParseOptions parse;
+  parse.commands = commands;
+  std::vector<std::string> files;
+  bool frozen = opt.frozen;
+  for (const std::string& in : opt.inputs) {
+    const std::size_t before = scene.objects().size();
+    if (in == "-") {
+      scene.readFile("-", parse);
+      frozen = true;  // standard input cannot be read again
+    } else {
+      if (files.size() >= kMaxFiles) throw rad::FormatError("too many scene files");
+      files.push_back(in);
+      if (in[0] == '!')
+        scene.readText(parser::runCommand(in.substr(1), commands), in, parse);
+      else
+        scene.readFile(in, parse);
+    }
+    if (scene.objects().size() == before)
+      out.warnings.push_back("(" + (in == "-" ? std::string("standard input") : in) + "): empty file");
+  }
+
+  const auto& objs = scene.objects();
+  std::vector<StoredObject> stored(objs.size());
+  for (std::size_t i = 0; i < objs.size(); ++i)
+    stored[i] = {objs[i].type, objs[i].modifier, objs[i].name, objs[i].strings, objs[i].reals};
+  ShapeContext ctx;
+  ctx.where = [&](std::uint32_t i) { return scene.location(objs[i]); };
+  ctx.warnings = &out.warnings;
+  SceneShapes shapes(stored, ctx);
+
+  Box box;
+  for (std::uint32_t i = 0; i < stored.size(); ++i) shapes.addBounds(i, box);
+  if (cube.size == 0.0) {
+    cube = cubeAround(box);
+  } else {
+    for (int i = 0; i < 3; ++i)
+      if (box.min[i] < cube.origin[i] || box.max[i] > cube.origin[i] + cube.size)
+        throw rad::FormatError("boundary does not encompass scene");
+  }
+  const double min_size = minCubeSize(cube.size, opt.resolution);
+  shapes.setMinCube(min_size);
+
+  Node root;
+  std::vector<std::uint32_t> ids(stored.size());
+  std::iota(ids.begin(), ids.end(), 0u);
+  std::vector<std::uint32_t> dropped;
+  addObjects(root, cube, ids, shapes, {static_cast<std::size_t>(std::max(opt.set_limit, 0)), min_size}, dropped);
+  for (std::uint32_t o : dropped)
+    out.warnings.push_back(scene.location(objs[o]) + ": set overflow in add2full (" + std::string(objs[o].name) + ")");
+  combine(root);
+
+  std::string& bytes = out.octree;
+  bytes = "#?RADIANCE\n" + rad::formatCommandLine(opt.argv) + "\n" + rad::formatLine("Radiance_octree") + "\n\n";
+  OctreeContents contents;
+  contents.cube = cube;
+  contents.files = files;
+  contents.object_count = static_cast<std::uint32_t>(stored.size());
+  contents.root = &root;
+  contents.objects = shapes.objects();
+  contents.frozen = frozen;
+  putOctree(bytes, contents);
+  return out;
+}
+
+}  // namespace octree
