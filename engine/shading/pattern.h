@@ -55,6 +55,11 @@ struct FunctionTransform {
   bool identity = true;
 };
 
+// A function's transform as it applies at a hit: on a mesh triangle's own
+// material (hit.placement), the mesh's transform comes first, as Radiance's
+// rox makes it.
+FunctionTransform placedTransform(const FunctionTransform& xf, const SurfaceHit& hit);
+
 // A direction in a function's coordinates (the ray variables' D and N, the
 // light directions function materials are given): chanvalue()'s rule.
 inline Vec3 functionDirection(const FunctionTransform& xf, const Vec3& d) {
@@ -153,7 +158,8 @@ class Patterns {
   double mixtureCoefficient(const Mixture& m, const PatternHit& at) const;
 
   // A function material's evaluations at a hit, as Radiance's setbrdfunc()
-  // prepares them: the ray variables (`at`) in the material's coordinates,
+  // prepares them: the ray variables (`at`) in the material's coordinates
+  // (`xf`, from placedTransform()),
   // its real arguments for arg(n) and the MaterialVariables. The values are
   // set in the calling thread's context when first needed and again after
   // anything else was evaluated there (a source's pattern between two source
@@ -204,6 +210,7 @@ class Patterns {
   std::vector<Mixture> mixtures_;
   std::vector<std::int32_t> mixture_of_;  // per object: index into mixtures_, or -1
   std::uint64_t id_ = 0;                  // tells this program's per-thread contexts from another's
+  std::uint64_t reads_ = 0;               // the ray variables the program reads (bit i: host variable i)
 };
 
 }  // namespace engine
