@@ -31,6 +31,13 @@ if(OCTREE_TESTS)
   add_executable(octree_test ${OCTREE_TESTS})
   target_link_libraries(octree_test PRIVATE octree GTest::gtest_main)
   target_compile_options(octree_test PRIVATE -ffp-contract=off)
-  target_compile_definitions(octree_test PRIVATE CAPICT_OCTREE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/oconv")
+  target_compile_definitions(octree_test PRIVATE CAPICT_OCTREE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/oconv"
+    CAPICT_MESH_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/meshes")
   gtest_discover_tests(octree_test DISCOVERY_TIMEOUT 60)
+endif()
+
+if(CAPICT_FUZZ)
+  # Coverage feedback for libFuzzer comes from instrumenting the library too.
+  target_compile_options(octree PRIVATE -fsanitize=fuzzer-no-link)
+  add_subdirectory(fuzz)
 endif()

@@ -11,7 +11,7 @@ if ! command -v clang++ >/dev/null 2>&1; then
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCAPICT_FUZZ=ON -DCAPICT_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz spectral_picture_fuzz data_file_fuzz font_fuzz scene_parser_fuzz mesh_file_fuzz cal_fuzz
+cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz spectral_picture_fuzz data_file_fuzz font_fuzz scene_parser_fuzz mesh_file_fuzz wavefront_fuzz cal_fuzz
 corpus=build-fuzz/corpus/picture
 mkdir -p "$corpus"
 if [ -d ../shared/radiance-test/encodings ]; then
@@ -70,6 +70,13 @@ corpus=build-fuzz/corpus/mesh
 mkdir -p "$corpus"
 cp -f tests/data/meshes/*.rtm "$corpus/"
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/parser/fuzz/mesh_file_fuzz -max_total_time="$seconds" -max_len=16384 \
+  -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
+
+# The OBJ reader and obj2mesh's conversion, seeded with our OBJ files.
+corpus=build-fuzz/corpus/wavefront
+mkdir -p "$corpus"
+for f in tests/data/meshes/*.obj; do head -c 8192 "$f" > "$corpus/$(basename "$f")"; done
+ASAN_OPTIONS=detect_leaks=1 build-fuzz/octree/fuzz/wavefront_fuzz -max_total_time="$seconds" -max_len=8192 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
 
 # The function language, seeded with small function files of our own.

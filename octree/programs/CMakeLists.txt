@@ -2,3 +2,8 @@
 add_executable(oconv oconv_main.cpp)
 target_link_libraries(oconv PRIVATE octree)
 install(TARGETS oconv RUNTIME DESTINATION bin)
+
+# Drop-in obj2mesh (octree/mesh_compile.h).
+add_executable(obj2mesh obj2mesh_main.cpp)
+target_link_libraries(obj2mesh PRIVATE octree)
+install(TARGETS obj2mesh RUNTIME DESTINATION bin)
