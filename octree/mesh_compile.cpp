@@ -83,7 +83,9 @@ class MeshAssembly {
     std::array<int, 3> pn{};
     for (std::size_t k = 0; k < 3; ++k) {
       const auto id = vertex(t, k);
-      if (!id) throw std::runtime_error("obj2mesh: a vertex outside the mesh's bounds");
+      // Radiance fails here too ("addmeshtri failed"): coordinates so large
+      // against their spread that the margin is lost to rounding.
+      if (!id) throw rad::FormatError("a vertex falls outside the mesh's cube (coordinates too large for their spread)");
       vid[k] = *id;
       pn[k] = vid[k] >> 8;
     }
@@ -120,7 +122,7 @@ class MeshAssembly {
       if (patches_[static_cast<std::size_t>(pn[k])].join2.size() < patches_[static_cast<std::size_t>(pn[at])].join2.size())
         at = k;
     Patch& p = patches_[static_cast<std::size_t>(pn[at])];
-    if (p.join2.size() >= 256) throw std::runtime_error("obj2mesh: too many patch triangles");
+    if (p.join2.size() >= 256) throw rad::FormatError("too many triangles joining one patch");
     const auto own = static_cast<std::uint8_t>(vid[at] & 0xff);
     // The two far vertices in the cyclic order that follows the own one.
     const std::int32_t far1 = vid[(at + 1) % 3], far2 = vid[(at + 2) % 3];
@@ -151,7 +153,7 @@ class MeshAssembly {
     const auto found = ids_.find(key);
     if (found != ids_.end()) return found->second;
     if (patches_.empty() || patches_.back().xyz.size() >= 256) {
-      if (patches_.size() >= (std::size_t{1} << 22)) throw std::runtime_error("obj2mesh: too many mesh patches");
+      if (patches_.size() >= (std::size_t{1} << 22)) throw rad::FormatError("too many mesh patches");
       patches_.emplace_back();
     }
     Patch& p = patches_.back();

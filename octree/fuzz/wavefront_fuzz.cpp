@@ -22,7 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const octree::Wavefront model = octree::readWavefront(text, "fuzz.obj");
     octree::MeshCompileOptions options;
     options.command_line = "obj2mesh";
-    options.resolution = 1024;  // keeps a far-flung vertex from making a deep tree
+    // A large triangle among many splits down to the smallest cube over its
+    // whole area (as real obj2mesh does, minutes at -r 16384): keep it small.
+    options.resolution = 64;
     std::vector<std::string> warnings;
     const std::string mesh = octree::compileMesh(model, "fuzz.obj", materials, options, warnings);
     try {
