@@ -15,7 +15,8 @@ if(PARSER_TESTS)
   add_executable(parser_test ${PARSER_TESTS})
   target_link_libraries(parser_test PRIVATE parser GTest::gtest_main)
   target_compile_definitions(parser_test PRIVATE CAPICT_SHARED_DIR="${CAPICT_SHARED_DIR}"
-    CAPICT_PARSER_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/scenes")
+    CAPICT_PARSER_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/scenes"
+    CAPICT_OCTREE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/octree")
   gtest_discover_tests(parser_test DISCOVERY_TIMEOUT 60)
 endif()
 

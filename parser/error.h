@@ -39,6 +39,12 @@ class StreamOrigin {
         Place{command.loc, command.explain("output of '!" + command_text + "', line ")}, false);
   }
 
+  // Objects of binary scene data, numbered instead of lined: object N of the
+  // stream is placed as "name: object N".
+  static StreamOrigin numberedObjects(std::string name) {
+    return StreamOrigin(Place{rad::FileLoc{std::move(name)}, "object "}, false);
+  }
+
   // The place of line `line` of the stream.
   Place at(int line) const {
     if (in_file_) return Place{rad::FileLoc{base_.loc.file, line}, {}};

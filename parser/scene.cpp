@@ -146,21 +146,17 @@ class SceneBuilder {
       o.modifier = inherit ? kVoid : lookup(reader, raw.modifier, "modifier");
       std::int32_t target = lookup(reader, raw.alias_target, "alias target");
       // Skip pass-through aliases to reach what they stand for.
-      while (at(target).type == Type::alias && at(target).strings.empty() && at(target).modifier != kVoid)
-        target = at(target).modifier;
+      target = skipPassThrough(target);
       if (inherit || o.modifier == at(target).modifier) {
         o.modifier = target;  // pure pass-through: shading o is shading target
-        o.material = at(target).material;
       } else {
         // Shades as a copy of the target with our modifier; the target is
         // found again by name at render time, so keep the name.
         auto s = store.strings.allocate(1);
         s[0] = store.save(raw.alias_target);
         o.strings = s;
-        o.material = isMaterial(at(target).type) ? target
-                     : o.modifier == kVoid       ? kVoid
-                                                 : at(o.modifier).material;
       }
+      o.material = aliasMaterial(o, target);
     } else {
       if (raw.modifier == "inherit") reader.failObject("'inherit' is only allowed as the modifier of an alias");
       o.modifier = lookup(reader, raw.modifier, "modifier");
@@ -174,13 +170,91 @@ class SceneBuilder {
         std::memcpy(r.data(), raw.reals.data(), raw.reals.size() * sizeof(double));
         o.reals = r;
       }
-      const std::uint16_t flags = typeInfo(raw.type).flags;
-      if (flags & (kMaterial | kMixture))
-        o.material = static_cast<std::int32_t>(scene_.objects_.size());
-      else
-        o.material = o.modifier == kVoid ? kVoid : at(o.modifier).material;
+      o.material = plainMaterial(o);
     }
-    o.name = store.save(raw.name);
+    push(o, raw.name);
+  }
+
+
+ public:
+  // An object of binary scene data (a frozen octree), modifier by index.
+  void addIndexed(const IndexedObject& in, std::uint32_t source, std::uint32_t number) {
+    const Place place = scene_.sources_[source].at(static_cast<int>(number));
+    const auto fail = [&](const std::string& what) {
+      throw SceneError(place, std::string(typeName(in.type)) + " '" + std::string(in.name) + "': " + what);
+    };
+    const auto count = static_cast<std::int32_t>(scene_.objects_.size());
+    if (in.modifier != kVoid && (in.modifier < 0 || in.modifier >= count))
+      fail("modifier index " + std::to_string(in.modifier) + " is not an earlier object's (" + std::to_string(count) +
+           " objects before it)");
+    if (in.modifier != kVoid && !isModifier(at(in.modifier).type))
+      fail("modifier index " + std::to_string(in.modifier) + " names " + std::string(typeName(at(in.modifier).type)) +
+           " '" + std::string(at(in.modifier).name) + "', which is not a modifier");
+    if (isModifier(in.type) && (in.name == "void" || in.name == "inherit"))
+      fail("a modifier may not be named '" + std::string(in.name) + "'");
+    Scene::Storage& store = *scene_.storage_;
+    Object o;
+    o.type = in.type;
+    o.source = source;
+    o.line = number;
+    o.modifier = in.modifier;
+    if (in.type == Type::alias) {
+      if (!in.reals.empty() || in.strings.size() > 1) fail("an alias has one string argument at most");
+      if (in.strings.empty()) {
+        if (in.modifier == kVoid) fail("a pass-through alias needs its target as modifier");
+        o.material = at(in.modifier).material;
+      } else {
+        const std::int32_t target = scene_.findModifier(in.strings[0]);
+        if (target == kVoid) fail("undefined alias target '" + std::string(in.strings[0]) + "'");
+        auto s = store.strings.allocate(1);
+        s[0] = store.save(in.strings[0]);
+        o.strings = s;
+        o.material = aliasMaterial(o, skipPassThrough(target));
+      }
+    } else {
+      const TypeInfo& info = typeInfo(in.type);
+      if (!info.strings.allows(in.strings.size()))
+        fail("expected " + info.strings.describe() + " string arguments, got " + std::to_string(in.strings.size()));
+      if (!info.reals.allows(in.reals.size()))
+        fail("expected " + info.reals.describe() + " real arguments, got " + std::to_string(in.reals.size()));
+      if (!in.strings.empty()) {
+        auto s = store.strings.allocate(in.strings.size());
+        for (std::size_t i = 0; i < in.strings.size(); ++i) s[i] = store.save(in.strings[i]);
+        o.strings = s;
+      }
+      if (!in.reals.empty()) {
+        auto r = store.reals.allocate(in.reals.size());
+        std::memcpy(r.data(), in.reals.data(), in.reals.size() * sizeof(double));
+        o.reals = r;
+      }
+      o.material = plainMaterial(o);
+    }
+    push(o, in.name);
+  }
+
+ private:
+  std::int32_t skipPassThrough(std::int32_t target) const {
+    while (at(target).type == Type::alias && at(target).strings.empty() && at(target).modifier != kVoid)
+      target = at(target).modifier;
+    return target;
+  }
+
+  // The material of an alias: its target's for a pass-through alias; else
+  // the target when that is a material, or what the alias's modifier shades with.
+  std::int32_t aliasMaterial(const Object& o, std::int32_t target) const {
+    if (o.strings.empty()) return at(target).material;
+    if (isMaterial(at(target).type)) return target;
+    return o.modifier == kVoid ? kVoid : at(o.modifier).material;
+  }
+
+  // Materials and mixtures shade themselves; the rest what their modifier shades with.
+  std::int32_t plainMaterial(const Object& o) const {
+    if (typeInfo(o.type).flags & (kMaterial | kMixture)) return static_cast<std::int32_t>(scene_.objects_.size());
+    return o.modifier == kVoid ? kVoid : at(o.modifier).material;
+  }
+
+  void push(Object o, std::string_view name) {
+    o.name = scene_.storage_->save(name);
     const auto index = static_cast<std::int32_t>(scene_.objects_.size());
     scene_.objects_.push_back(o);
     if (isModifier(o.type)) {
@@ -207,6 +281,16 @@ void Scene::readFile(const std::string& path, const ParseOptions& options) {
   }
   Input in = Input::openFile(joinPath(options.commands.cwd, path), path);
   builder.read(in, StreamOrigin::file(path), options.commands.depth);
+}
+
+std::uint32_t Scene::addIndexedSource(const std::string& where) {
+  sources_.push_back(StreamOrigin::numberedObjects(where));
+  return static_cast<std::uint32_t>(sources_.size() - 1);
+}
+
+void Scene::appendIndexed(const IndexedObject& object, std::uint32_t source, std::uint32_t number) {
+  const ParseOptions none;
+  SceneBuilder(*this, none).addIndexed(object, source, number);
 }
 
 Scene parseFiles(const std::vector<std::string>& paths, const ParseOptions& options) {

@@ -33,6 +33,15 @@ struct Object {
   Type type = Type::polygon;
 };
 
+// An object whose modifier is an index already (Scene::appendIndexed).
+struct IndexedObject {
+  Type type = Type::polygon;
+  std::int32_t modifier = kVoid;
+  std::string_view name;
+  std::span<const std::string_view> strings;
+  std::span<const double> reals;
+};
+
 struct ParseOptions {
   CommandContext commands;  // policy, nesting limit, directory (files too)
 };
@@ -58,6 +67,16 @@ class Scene {
   void readText(std::string text, const std::string& where, const ParseOptions& options);
   // Reads a file; "-" is standard input.
   void readFile(const std::string& path, const ParseOptions& options);
+
+  // For binary scene data whose objects name their modifier by index (a
+  // frozen octree): a stream whose objects are placed as "where: object N".
+  std::uint32_t addIndexedSource(const std::string& where);
+  // Appends an object as Radiance stores it: `modifier` an earlier modifier's
+  // index or kVoid; an alias either pass-through (no strings, its target as
+  // modifier) or with its target's name as its one string. Checks what the
+  // text reader checks (argument counts, modifier names) and throws
+  // SceneError at "where: object `number`" otherwise.
+  void appendIndexed(const IndexedObject& object, std::uint32_t source, std::uint32_t number);
 
   // The first object whose type is not in `supported`, for the engine's
   // "type 'brightfunc' not supported yet: first used at scene.rad:12".

@@ -11,7 +11,7 @@ if ! command -v clang++ >/dev/null 2>&1; then
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCAPICT_FUZZ=ON -DCAPICT_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz spectral_picture_fuzz data_file_fuzz font_fuzz scene_parser_fuzz cal_fuzz
+cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz spectral_picture_fuzz data_file_fuzz font_fuzz scene_parser_fuzz octree_fuzz cal_fuzz
 corpus=build-fuzz/corpus/picture
 mkdir -p "$corpus"
 if [ -d ../shared/radiance-test/encodings ]; then
@@ -62,6 +62,14 @@ printf 'void plastic p 0 0 5 1 1 1 0 0\n!genbox p b 1 1 1 -r .1 | xform -a 2 -rz
 printf '!gensky 3 21 12:30EST +s -a 40 -o 75 -y 2024\n!gensky -ang 50 30 -B 100 -i | xform -rz 9\n' > "$corpus/gensky.rad"
 printf '!gendaylit 6 21 5.1 -W 300 80 -i 60 -a 50\n!gendaylit -ang 40 20 -L 50000 9000 -C -O 2\n' > "$corpus/gendaylit.rad"
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/parser/fuzz/scene_parser_fuzz -max_total_time="$seconds" -max_len=16384 \
+  -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
+
+# The octree reader, seeded with the octrees real oconv made (recorded
+# files, frozen; tests/data/octree/README.md).
+corpus=build-fuzz/corpus/octree
+mkdir -p "$corpus"
+cp -f tests/data/octree/*.oct "$corpus/"
+ASAN_OPTIONS=detect_leaks=1 build-fuzz/parser/fuzz/octree_fuzz -max_total_time="$seconds" -max_len=8192 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
 
 # The function language, seeded with small function files of our own.

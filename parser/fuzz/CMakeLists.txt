@@ -3,3 +3,9 @@ add_executable(scene_parser_fuzz scene_parser_fuzz.cpp)
 target_link_libraries(scene_parser_fuzz PRIVATE parser)
 target_compile_options(scene_parser_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_options(scene_parser_fuzz PRIVATE -fsanitize=fuzzer)
+
+# libFuzzer target for the octree reader.
+add_executable(octree_fuzz octree_fuzz.cpp)
+target_link_libraries(octree_fuzz PRIVATE parser)
+target_compile_options(octree_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(octree_fuzz PRIVATE -fsanitize=fuzzer)
