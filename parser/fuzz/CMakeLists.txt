@@ -9,3 +9,9 @@ add_executable(octree_fuzz octree_fuzz.cpp)
 target_link_libraries(octree_fuzz PRIVATE parser)
 target_compile_options(octree_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_options(octree_fuzz PRIVATE -fsanitize=fuzzer)
+
+# libFuzzer target for the .rtm mesh reader.
+add_executable(mesh_file_fuzz mesh_file_fuzz.cpp)
+target_link_libraries(mesh_file_fuzz PRIVATE parser)
+target_compile_options(mesh_file_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(mesh_file_fuzz PRIVATE -fsanitize=fuzzer)
