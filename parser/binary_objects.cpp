@@ -4,6 +4,8 @@
 #include <cstring>
 #include <optional>
 
+#include "parser/octree_file.h"
+
 namespace parser {
 
 void BinaryCursor::fail(const std::string& what) const { throw SceneError(rad::FileLoc{name_}, what); }
@@ -35,12 +37,10 @@ std::string_view BinaryCursor::string() {
 }
 
 double BinaryCursor::real() {
-  const std::int64_t mantissa = integer(4);
-  const std::int64_t exponent = integer(1);  // present even when the mantissa is 0
-  if (mantissa == 0) return 0.0;
-  // The mantissa is a fraction of 0x7fffffff, rounded to the middle of its step.
-  const double d = (static_cast<double>(mantissa) + (mantissa < 0 ? -0.5 : 0.5)) / 2147483647.0;
-  return std::ldexp(d, static_cast<int>(exponent));
+  require(5);
+  const std::span<const std::uint8_t, 5> b(bytes_.data() + pos_, 5);
+  pos_ += 5;
+  return decodePortableReal(b);
 }
 
 std::vector<BinaryObject> readBinaryObjects(BinaryCursor& in, int object_size) {

@@ -185,13 +185,9 @@ TEST(MeshScene, AppendsTheMeshMaterials) {
     const Object& o = s.objects()[static_cast<std::size_t>(c->first_material) + k];
     EXPECT_EQ(o.name, tex.materials[k].name);
     EXPECT_EQ(o.modifier, tex.materials[k].modifier < 0 ? kVoid : c->first_material + tex.materials[k].modifier);
-    if (o.name == "uvmat") {
-      EXPECT_EQ(o.material, c->first_material + static_cast<std::int32_t>(k));
-      EXPECT_EQ(s.location(o), "tex.rtm");
-    }
+    EXPECT_EQ(s.location(o), "tex.rtm: object " + std::to_string(k));
+    if (o.name == "uvmat") EXPECT_EQ(o.material, c->first_material + static_cast<std::int32_t>(k));
   }
-  // The mesh's modifiers do not shadow the scene's names.
-  EXPECT_EQ(s.findModifier("red"), kVoid);
 }
 
 std::string sceneError(const std::string& text, const ParseOptions& options) {

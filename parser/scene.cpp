@@ -300,44 +300,23 @@ void Scene::loadMeshes(const ParseOptions& options) {
         throw SceneError(place(o), what + ": " + e.what());
       }
       use.first_material = static_cast<std::int32_t>(objects_.size());
-      const auto source = static_cast<std::uint32_t>(sources_.size());
-      sources_.push_back(StreamOrigin::file(name));
-      for (const BinaryObject& b : use.file->materials) {
-        if (b.type == Type::alias)
-          throw SceneError(place(objects_[i]), what + ": " + name + ": alias '" + b.name + "' among its materials is not supported");
-        appendBinary(b, use.first_material, source);
+      const std::uint32_t source = addIndexedSource(name);
+      std::vector<std::string_view> strings;
+      const auto& stored = use.file->materials;
+      for (std::size_t k = 0; k < stored.size(); ++k) {
+        const BinaryObject& b = stored[k];
+        strings.assign(b.strings.begin(), b.strings.end());
+        const IndexedObject io{b.type, b.modifier < 0 ? kVoid : use.first_material + b.modifier, b.name, strings, b.reals};
+        try {
+          appendIndexed(io, source, static_cast<std::uint32_t>(k));
+        } catch (const SceneError& e) {
+          throw SceneError(place(objects_[i]), what + ": " + e.what());
+        }
       }
       store.meshes.push_back(std::move(use));
     }
     store.mesh_of.emplace(index, it->second);
   }
-}
-
-// One object of a binary list whose first object is at `first`: kept as the
-// text reader keeps objects, its material resolved the same way, but not
-// entered in the name table (Radiance reads them after the scene).
-void Scene::appendBinary(const BinaryObject& b, std::int32_t first, std::uint32_t source) {
-  Storage& store = *storage_;
-  Object o;
-  o.type = b.type;
-  o.source = source;
-  o.modifier = b.modifier < 0 ? kVoid : first + b.modifier;
-  o.name = store.save(b.name);
-  if (!b.strings.empty()) {
-    auto s = store.strings.allocate(b.strings.size());
-    for (std::size_t k = 0; k < b.strings.size(); ++k) s[k] = store.save(b.strings[k]);
-    o.strings = s;
-  }
-  if (!b.reals.empty()) {
-    auto r = store.reals.allocate(b.reals.size());
-    std::memcpy(r.data(), b.reals.data(), b.reals.size() * sizeof(double));
-    o.reals = r;
-  }
-  if (typeInfo(b.type).flags & (kMaterial | kMixture))
-    o.material = static_cast<std::int32_t>(objects_.size());
-  else
-    o.material = o.modifier == kVoid ? kVoid : objects_[static_cast<std::size_t>(o.modifier)].material;
-  objects_.push_back(o);
 }
 
 void Scene::readText(std::string text, const std::string& where, const ParseOptions& options) {

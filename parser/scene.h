@@ -106,7 +106,6 @@ class Scene {
 
  private:
   friend class SceneBuilder;
-  void appendBinary(const BinaryObject& b, std::int32_t first, std::uint32_t source);
   struct Storage;
   std::vector<Object> objects_;
   std::vector<StreamOrigin> sources_;  // where each stream's lines are
