@@ -9,6 +9,8 @@
 
 namespace engine {
 
+struct InstanceTransform;  // engine/geometry/instance_geometry.h
+
 using rad::kHuge;
 using rad::kPi;
 using rad::kTiny;
@@ -34,6 +36,10 @@ struct SurfaceHit {
   Vec3 normal_world;
   std::int32_t object = -1;  // index into parser::Scene::objects() of the surface
   bool flat = false;         // polygon or ring (Radiance's "flat" surfaces)
+  // Inside an instance: the coordinates the object's patterns see (the
+  // octree's, Radiance's rox), their transform to the scene's; null when
+  // they are the scene's own.
+  const InstanceTransform* frame = nullptr;
 
   // Radiance's rod: > 0 when the ray hit the front side.
   double rod(const Ray& ray) const { return -ray.dir_world.dot(normal_world); }

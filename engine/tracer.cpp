@@ -3,11 +3,25 @@
 #include "engine/tracer.h"
 
 #include "engine/geometry/geometry.h"
+#include "engine/geometry/instance_geometry.h"
 #include "engine/shading/shade.h"
 
 namespace engine {
 
+namespace {
+
+bool hasInstances(const parser::Scene& scene) {
+  for (const parser::Object& o : scene.objects())
+    if (o.type == parser::Type::instance) return true;
+  return false;
+}
+
+}  // namespace
+
 struct Tracer::Impl {
+  // With instances, the scene's objects and its octrees' in one table, which
+  // the shading uses in place of `scene`.
+  std::unique_ptr<InstancedScene> instanced;
   SceneGeometry geometry;
   RayEngine engine;
 
@@ -15,13 +29,15 @@ struct Tracer::Impl {
     return static_cast<const SceneGeometry*>(context)->intersect(ray);
   }
 
-  Impl(const parser::Scene& scene, const RenderOptions& options)
-      : geometry(SceneGeometry::build(scene)),
-        engine(scene, options, Intersector{&geometry, &Impl::intersect}, geometry.size(), geometry.boundsMin()) {}
+  Impl(const parser::Scene& scene, const RenderOptions& options, const OctreeLoader& octrees)
+      : instanced(octrees && hasInstances(scene) ? InstancedScene::assemble(scene, octrees) : nullptr),
+        geometry(instanced ? SceneGeometry::build(*instanced) : SceneGeometry::build(scene)),
+        engine(instanced ? instanced->objects() : scene, options, Intersector{&geometry, &Impl::intersect},
+               geometry.size(), geometry.boundsMin()) {}
 };
 
-Tracer::Tracer(const parser::Scene& scene, const RenderOptions& options)
-    : impl_(std::make_unique<Impl>(scene, options)) {}
+Tracer::Tracer(const parser::Scene& scene, const RenderOptions& options, const OctreeLoader& octrees)
+    : impl_(std::make_unique<Impl>(scene, options, octrees)) {}
 Tracer::Tracer(Tracer&&) noexcept = default;
 Tracer::~Tracer() = default;
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/geometry/instance_geometry.h"
 #include "engine/ray.h"
 #include "engine/render_options.h"
 #include "engine/sampler.h"
@@ -105,8 +106,10 @@ class Tracer final : public ComponentTracer {
   // Builds the geometry, materials and light sources of `scene`. Throws
   // parser::SceneError for objects the engine cannot render, naming the first
   // use ("type 'brightfunc' not supported yet: first used at scene.rad:12").
-  // `scene` must outlive the Tracer.
-  Tracer(const parser::Scene& scene, const RenderOptions& options);
+  // `scene` must outlive the Tracer. `octrees` reads the octrees that
+  // `instance` objects name (each file once); without it instances are
+  // refused ("type 'instance' not supported yet").
+  Tracer(const parser::Scene& scene, const RenderOptions& options, const OctreeLoader& octrees = {});
   Tracer(Tracer&&) noexcept;
   ~Tracer();
 

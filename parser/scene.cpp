@@ -37,6 +37,7 @@ struct Scene::Storage {
   Arena<double> reals;
   Arena<char> chars;
   Arena<std::string_view> strings;
+  std::vector<std::unique_ptr<Storage>> appended;  // appended scenes' storage, kept for their objects' views
 
   std::string_view save(std::string_view s) {
     if (s.empty()) return {};
@@ -57,6 +58,36 @@ Place Scene::place(const Object& o) const {
 
 std::string Scene::location(const Object& o) const {
   return place(o).toString();
+}
+
+std::int32_t Scene::append(const Scene& other, bool counts_as_scene) {
+  const auto first = static_cast<std::int32_t>(objects_.size());
+  const auto stream_base = static_cast<std::uint32_t>(sources_.size());
+  sources_.insert(sources_.end(), other.sources_.begin(), other.sources_.end());
+  const auto moved = [first](std::int32_t i) { return i == kVoid ? kVoid : i + first; };
+  objects_.reserve(objects_.size() + other.objects_.size());
+  for (Object o : other.objects_) {
+    o.modifier = moved(o.modifier);
+    o.material = moved(o.material);
+    o.source += stream_base;
+    objects_.push_back(o);
+  }
+  if (counts_as_scene && !scene_objects_) {
+    for (const auto& [name, index] : other.modifiers_) modifiers_[name] = index + first;
+  } else if (!scene_objects_) {
+    scene_objects_ = static_cast<std::size_t>(first);
+  }
+  return first;
+}
+
+std::int32_t Scene::append(Scene&& other) {
+  const std::int32_t first = append(other, false);
+  storage_->appended.push_back(std::move(other.storage_));
+  other.objects_.clear();
+  other.objects_.shrink_to_fit();
+  other.modifiers_.clear();
+  other.storage_ = std::make_unique<Storage>();
+  return first;
 }
 
 std::int32_t Scene::findModifier(std::string_view name) const {

@@ -59,6 +59,21 @@ class Scene {
   // Reads a file; "-" is standard input.
   void readFile(const std::string& path, const ParseOptions& options);
 
+  // Appends another scene's objects (an instanced octree's, as Radiance loads
+  // them after the scene's own), their modifier and material links and
+  // stream origins moved by this scene's object and stream counts. Their
+  // names are not found by findModifier(). The first overload makes views
+  // into `other`, which must outlive this scene; the second takes `other`'s
+  // storage. `counts_as_scene`: the objects are the scene's own (see
+  // sceneObjectCount(); only while nothing instanced was appended), and
+  // their names are found as `other`'s are. Returns the first new index.
+  std::int32_t append(const Scene& other, bool counts_as_scene);
+  std::int32_t append(Scene&& other);
+  // How many objects are the scene's own (Radiance's nsceneobjs): the first
+  // ones, before any appended from instanced octrees. Light sources are
+  // looked for among these only.
+  std::size_t sceneObjectCount() const { return scene_objects_ ? *scene_objects_ : objects_.size(); }
+
   // The first object whose type is not in `supported`, for the engine's
   // "type 'brightfunc' not supported yet: first used at scene.rad:12".
   std::optional<std::string> firstUnsupported(std::span<const Type> supported) const;
@@ -75,6 +90,7 @@ class Scene {
   std::vector<StreamOrigin> sources_;  // where each stream's lines are
   std::unordered_map<std::string_view, std::int32_t> modifiers_;
   std::unique_ptr<Storage> storage_;
+  std::optional<std::size_t> scene_objects_;  // set once instanced objects are appended
 };
 
 // Parses the files in order ("-" = standard input).

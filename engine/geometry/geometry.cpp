@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "engine/geometry/instance_geometry.h"
 #include "engine/geometry/shapes.h"
 #include "engine/geometry/triangulate.h"
 #include "parser/error.h"
@@ -60,7 +61,8 @@ struct ShapeSet {
 };
 
 // The built geometry (SceneGeometry::Impl is this; a namespace-level type so
-// the helpers below can name it).
+// the helpers below can name it). Each instanced octree's own surfaces are
+// one too, in `octrees`, with an Embree scene that its placements share.
 struct GeometryData {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
@@ -74,6 +76,9 @@ struct GeometryData {
   double size = 0.0;
   std::vector<std::int32_t> sources;
   std::vector<std::string> warnings;
+  std::vector<std::unique_ptr<GeometryData>> octrees;
+  std::vector<Placement> placements;
+  std::vector<std::int32_t> placement_of_geometry;  // Embree geometry ID in `scene` -> placement, or -1
 
   GeometryData() = default;
   GeometryData(const GeometryData&) = delete;
@@ -94,6 +99,7 @@ namespace {
 struct QueryContext {
   RTCIntersectContext rtc;
   const std::vector<TieKey>* tie = nullptr;
+  const GeometryData* data = nullptr;
   Vec3 o, d;           // the ray, double precision
   double t_lo = 0.0;   // hits must lie beyond this (kTiny or the ray's tmin)
   double t_max = kInf; // ... and before this
@@ -103,14 +109,31 @@ struct QueryContext {
   double t = kInf;
   Vec3 n = Vec3::Zero();
   std::int32_t object = -1;
+  std::int32_t placement = -1;  // the instance placement the best hit is in, -1 for the scene's own
   bool flat = false;
+  // The ray in the coordinates of the placement Embree last entered.
+  unsigned local_instance = RTC_INVALID_GEOMETRY_ID;
+  std::int32_t local_placement = -1;
+  LocalRay local;
+
+  // The ray as the surfaces under Embree instance `inst` see it (null for the
+  // scene's own surfaces), made once per instance entered.
+  const LocalRay* localRay(unsigned inst) {
+    if (inst == RTC_INVALID_GEOMETRY_ID) return nullptr;
+    if (inst != local_instance) {
+      local_instance = inst;
+      local_placement = data->placement_of_geometry[inst];
+      local = toLocal(data->placements[static_cast<std::size_t>(local_placement)].transform, o, d);
+    }
+    return &local;
+  }
 
   // Radiance's rayreject, inverted: whether the candidate replaces the best.
-  bool offer(const ShapeHit& h, std::int32_t obj, bool is_flat) {
+  bool offer(const ShapeHit& h, std::int32_t obj, bool is_flat, std::int32_t in_placement) {
     bool take;
     if (object < 0 || h.t < t - eps) {
       take = true;
-    } else if (obj == object) {
+    } else if (obj == object && in_placement == placement) {
       take = false;  // the same surface again (a shared triangle edge)
     } else {
       const TieKey& a = (*tie)[static_cast<std::size_t>(obj)];
@@ -121,12 +144,14 @@ struct QueryContext {
       // Later modifier wins (Radiance); for the same modifier the later
       // object, so the answer does not depend on the traversal order.
       else if (a.modifier != b.modifier) take = a.modifier > b.modifier;
-      else take = obj > object;
+      else if (obj != object) take = obj > object;
+      else take = in_placement > placement;  // one object in two placements
     }
     if (!take) return false;
     t = h.t;
     n = h.normal_world;
     object = obj;
+    placement = in_placement;
     flat = is_flat;
     return true;
   }
@@ -155,8 +180,20 @@ void intersectCallback(const RTCIntersectFunctionNArguments* args) {
   const Shape& shape = set.shapes[args->primID];
   ShapeHit h;
   // Candidates up to eps beyond the best hit still count: coincident hits.
-  if (!intersect(shape, ctx.o, ctx.d, ctx.t_lo, std::min(ctx.t_max, ctx.t + ctx.eps), h)) return;
-  if (!ctx.offer(h, shape.object, kFlat)) return;
+  const double t_hi = std::min(ctx.t_max, ctx.t + ctx.eps);
+  if (const LocalRay* local = ctx.localRay(args->context->instID[0])) {
+    // Inside an instance: tested in the octree's coordinates, the hit
+    // brought back (o_instance()'s distance scale and normal transform).
+    const double k = local->scale;
+    if (!intersect(shape, local->origin, local->dir, ctx.t_lo * k, t_hi * k, h)) return;
+    const Placement& p = ctx.data->placements[static_cast<std::size_t>(ctx.local_placement)];
+    h.t /= k;
+    h.normal_world = normalToWorld(p.transform, h.normal_world);
+    if (!ctx.offer(h, p.shading_object >= 0 ? p.shading_object : shape.object, kFlat, ctx.local_placement)) return;
+  } else {
+    if (!intersect(shape, ctx.o, ctx.d, ctx.t_lo, t_hi, h)) return;
+    if (!ctx.offer(h, shape.object, kFlat, -1)) return;
+  }
   auto* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);  // N == 1 for rtcIntersect1
   rayhit->ray.tfar = ctx.embreeFar(std::min(ctx.t_max, ctx.t + ctx.eps));
   rayhit->hit.geomID = args->geomID;
@@ -169,7 +206,12 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
   auto& ctx = *reinterpret_cast<QueryContext*>(args->context);
   const auto& set = *static_cast<const ShapeSet<Shape>*>(args->geometryUserPtr);
   ShapeHit h;
-  if (!intersect(set.shapes[args->primID], ctx.o, ctx.d, ctx.t_lo, ctx.t_max, h)) return;
+  if (const LocalRay* local = ctx.localRay(args->context->instID[0])) {
+    const double k = local->scale;
+    if (!intersect(set.shapes[args->primID], local->origin, local->dir, ctx.t_lo * k, ctx.t_max * k, h)) return;
+  } else if (!intersect(set.shapes[args->primID], ctx.o, ctx.d, ctx.t_lo, ctx.t_max, h)) {
+    return;
+  }
   reinterpret_cast<RTCRay*>(args->ray)->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
 }
 
@@ -196,12 +238,14 @@ void attach(RTCDevice device, RTCScene scene, ShapeSet<Shape>& set, const Vec3& 
 // Reads the scene's surfaces into the shape sets, with Radiance's checks.
 class Builder {
  public:
-  Builder(const parser::Scene& scene, GeometryData& out) : scene_(scene), out_(out) {}
+  // Objects [first, end) of `scene` into `out`; `tie` covers all of them.
+  // `instanced`: instances are placed by the caller (else refused).
+  Builder(const parser::Scene& scene, GeometryData& out, std::vector<TieKey>& tie, bool instanced)
+      : scene_(scene), out_(out), tie_(tie), instanced_(instanced) {}
 
-  void run() {
+  void run(std::size_t first, std::size_t end) {
     const auto& objects = scene_.objects();
-    out_.tie.resize(objects.size());
-    for (std::size_t i = 0; i < objects.size(); ++i) {
+    for (std::size_t i = first; i < end; ++i) {
       const parser::Object& o = objects[i];
       const auto index = static_cast<std::int32_t>(i);
       using parser::Type;
@@ -212,13 +256,16 @@ class Builder {
         case Type::cylinder: case Type::tube: cylinder(o, index); break;
         case Type::ring: ring(o, index); break;
         case Type::source: out_.sources.push_back(index); break;
-        case Type::instance: case Type::mesh:
+        case Type::instance:
+          if (instanced_) break;
+          [[fallthrough]];
+        case Type::mesh:
           throw parser::SceneError("type '" + std::string(parser::typeName(o.type)) +
                                    "' not supported yet: first used at " + scene_.location(o));
         default: break;  // modifiers
       }
-      if (parser::isSurface(o.type)) {
-        TieKey& key = out_.tie[i];
+      if (parser::isSurface(o.type) || o.type == Type::instance) {
+        TieKey& key = tie_[i];
         key.modifier = o.modifier;
         if (o.material != parser::kVoid) {
           const parser::Type m = objects[static_cast<std::size_t>(o.material)].type;
@@ -375,6 +422,8 @@ class Builder {
 
   const parser::Scene& scene_;
   GeometryData& out_;
+  std::vector<TieKey>& tie_;
+  bool instanced_;
 };
 
 template <class Shape>
@@ -393,33 +442,121 @@ SceneGeometry::SceneGeometry(SceneGeometry&&) noexcept = default;
 SceneGeometry& SceneGeometry::operator=(SceneGeometry&&) noexcept = default;
 SceneGeometry::~SceneGeometry() = default;
 
-SceneGeometry SceneGeometry::build(const parser::Scene& scene) {
+SceneGeometry SceneGeometry::build(const parser::Scene& scene) { return buildFrom(scene, nullptr); }
+SceneGeometry SceneGeometry::build(const InstancedScene& scene) { return buildFrom(scene.objects(), &scene); }
+
+namespace {
+
+bool growAll(const GeometryData& g, Vec3& lo, Vec3& hi) {
+  bool any = false;
+  growBounds(g.triangles, lo, hi, any);
+  growBounds(g.spheres, lo, hi, any);
+  growBounds(g.cones, lo, hi, any);
+  growBounds(g.rings, lo, hi, any);
+  return any;
+}
+
+bool hasShapes(const GeometryData& g) {
+  return !g.triangles.shapes.empty() || !g.spheres.shapes.empty() || !g.cones.shapes.empty() ||
+         !g.rings.shapes.empty();
+}
+
+// Padding for Embree's float boxes: float rounding of the coordinates and of
+// the (clipped) ray is ~6e-8 relative to the largest coordinate involved.
+double padFor(const Vec3& lo, const Vec3& hi) {
+  const double reach = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()) + (hi - lo).maxCoeff();
+  return 1e-6 * reach + 1e-9;
+}
+
+RTCScene newShapeScene(RTCDevice device, GeometryData& g, const Vec3& pad) {
+  RTCScene scene = rtcNewScene(device);
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
+  attach<FlatTriangle, true>(device, scene, g.triangles, pad);
+  attach<Sphere, false>(device, scene, g.spheres, pad);
+  attach<Cone, false>(device, scene, g.cones, pad);
+  attach<Ring, true>(device, scene, g.rings, pad);
+  return scene;
+}
+
+// An Embree instance of `child` placed by `xf` (Embree's column-major 3x4:
+// the images of the axes, then the translation; ours are row vectors).
+RTCGeometry newInstance(RTCDevice device, RTCScene child, const InstanceTransform& xf) {
+  RTCGeometry inst = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(inst, child);
+  float m[12];
+  for (std::size_t r = 0; r < 4; ++r)
+    for (std::size_t c = 0; c < 3; ++c) m[3 * r + c] = static_cast<float>(xf.forward.m[r][c]);
+  rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m);
+  rtcCommitGeometry(inst);
+  return inst;
+}
+
+}  // namespace
+
+SceneGeometry SceneGeometry::buildFrom(const parser::Scene& scene, const InstancedScene* instanced) {
   SceneGeometry g;
   Impl& m = *g.impl_;
-  Builder(scene, m).run();
+  m.tie.resize(scene.objects().size());
+  Builder(scene, m, m.tie, instanced != nullptr).run(0, scene.sceneObjectCount());
+  bool any = growAll(m, m.lo, m.hi);
 
-  bool any = false;
-  growBounds(m.triangles, m.lo, m.hi, any);
-  growBounds(m.spheres, m.lo, m.hi, any);
-  growBounds(m.cones, m.lo, m.hi, any);
-  growBounds(m.rings, m.lo, m.hi, any);
+  if (instanced) {
+    for (const InstancedOctree& oct : instanced->octrees()) {
+      auto o = std::make_unique<GeometryData>();
+      Builder(scene, *o, m.tie, true).run(static_cast<std::size_t>(oct.first), static_cast<std::size_t>(oct.end));
+      growAll(*o, o->lo, o->hi);
+      m.warnings.insert(m.warnings.end(), o->warnings.begin(), o->warnings.end());
+      m.octrees.push_back(std::move(o));
+    }
+    m.placements = flattenInstances(*instanced);
+    // The scene's bounds hold every placed octree's box.
+    for (const Placement& p : m.placements) {
+      const GeometryData& o = *m.octrees[static_cast<std::size_t>(p.octree)];
+      if (!hasShapes(o)) continue;
+      for (int c = 0; c < 8; ++c) {
+        const Vec3 corner((c & 1) ? o.hi.x() : o.lo.x(), (c & 2) ? o.hi.y() : o.lo.y(), (c & 4) ? o.hi.z() : o.lo.z());
+        const Vec3 w = pointToWorld(p.transform, corner);
+        m.lo = any ? m.lo.cwiseMin(w) : w;
+        m.hi = any ? m.hi.cwiseMax(w) : w;
+        any = true;
+      }
+    }
+  }
   m.size = any ? (m.hi - m.lo).maxCoeff() : 0.0;
 
-  // Padding for Embree's float boxes: float rounding of the coordinates and
-  // of the (clipped) ray is ~6e-8 relative to the scene's largest coordinate.
-  const double reach = std::max(m.lo.cwiseAbs().maxCoeff(), m.hi.cwiseAbs().maxCoeff()) + m.size;
-  const Vec3 pad = Vec3::Constant(1e-6 * reach + 1e-9);
+  const double world_pad = padFor(m.lo, m.hi);
+  const Vec3 pad = Vec3::Constant(world_pad);
   m.padded_box = Box{m.lo - 2.0 * pad, m.hi + 2.0 * pad};
 
   m.device = rtcNewDevice(nullptr);
   if (!m.device) throw std::runtime_error("cannot create the Embree device");
-  m.scene = rtcNewScene(m.device);
-  rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);
-  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_MEDIUM);
-  attach<FlatTriangle, true>(m.device, m.scene, m.triangles, pad);
-  attach<Sphere, false>(m.device, m.scene, m.spheres, pad);
-  attach<Cone, false>(m.device, m.scene, m.cones, pad);
-  attach<Ring, true>(m.device, m.scene, m.rings, pad);
+  // Each octree's surfaces once. Embree moves the scene's float ray into
+  // the octree's coordinates with a float matrix: the octree's boxes are
+  // padded for the scene's round-off too, in the octree's units.
+  std::vector<double> octree_pad(m.octrees.size());
+  for (std::size_t k = 0; k < m.octrees.size(); ++k) octree_pad[k] = padFor(m.octrees[k]->lo, m.octrees[k]->hi);
+  for (const Placement& p : m.placements) {
+    double& op = octree_pad[static_cast<std::size_t>(p.octree)];
+    op = std::max(op, 4.0 * world_pad * p.transform.inverse.scale);
+  }
+  for (std::size_t k = 0; k < m.octrees.size(); ++k) {
+    GeometryData& o = *m.octrees[k];
+    if (!hasShapes(o)) continue;
+    o.scene = newShapeScene(m.device, o, Vec3::Constant(octree_pad[k]));
+    rtcCommitScene(o.scene);
+  }
+  m.scene = newShapeScene(m.device, m, pad);
+  for (std::size_t k = 0; k < m.placements.size(); ++k) {
+    const Placement& p = m.placements[k];
+    const GeometryData& o = *m.octrees[static_cast<std::size_t>(p.octree)];
+    if (!o.scene) continue;
+    RTCGeometry inst = newInstance(m.device, o.scene, p.transform);
+    const unsigned id = rtcAttachGeometry(m.scene, inst);
+    rtcReleaseGeometry(inst);
+    if (m.placement_of_geometry.size() <= id) m.placement_of_geometry.resize(id + 1, -1);
+    m.placement_of_geometry[id] = static_cast<std::int32_t>(k);
+  }
   rtcCommitScene(m.scene);
   if (rtcGetDeviceError(m.device) != RTC_ERROR_NONE) throw std::runtime_error("Embree could not build the scene");
   return g;
@@ -433,6 +570,7 @@ namespace {
 bool prepare(const GeometryData& m, const Ray& ray, QueryContext& ctx, RTCRay& er) {
   rtcInitIntersectContext(&ctx.rtc);
   ctx.tie = &m.tie;
+  ctx.data = &m;
   ctx.o = ray.origin_world;
   ctx.d = ray.dir_world;
   // FTINY, widened for scenes so large or far that round-off exceeds it.
@@ -486,6 +624,10 @@ std::optional<SurfaceHit> SceneGeometry::intersect(const Ray& ray) const {
   hit.normal_world = ctx.n;
   hit.object = ctx.object;
   hit.flat = ctx.flat;
+  if (ctx.placement >= 0) {
+    const Placement& p = m.placements[static_cast<std::size_t>(ctx.placement)];
+    if (p.framed) hit.frame = &p.frame;
+  }
   return hit;
 }
 
@@ -503,5 +645,16 @@ Vec3 SceneGeometry::boundsMax() const { return impl_->hi; }
 double SceneGeometry::size() const { return impl_->size; }
 const std::vector<std::int32_t>& SceneGeometry::distantSources() const { return impl_->sources; }
 const std::vector<std::string>& SceneGeometry::warnings() const { return impl_->warnings; }
+
+SceneGeometry::Stats SceneGeometry::stats() const {
+  Stats s;
+  const auto count = [](const GeometryData& g) {
+    return g.triangles.shapes.size() + g.spheres.shapes.size() + g.cones.shapes.size() + g.rings.shapes.size();
+  };
+  s.primitives = count(*impl_);
+  for (const auto& o : impl_->octrees) s.primitives += count(*o);
+  s.placements = impl_->placements.size();
+  return s;
+}
 
 }  // namespace engine

@@ -14,6 +14,8 @@
 
 namespace engine {
 
+class InstancedScene;
+
 class SceneGeometry {
  public:
   // Every surface object of `scene` (types polygon, sphere, bubble, cone, cup,
@@ -23,6 +25,12 @@ class SceneGeometry {
   // engine cannot render yet (instance, mesh): "type 'mesh' not supported
   // yet: first used at scene.rad:12".
   static SceneGeometry build(const parser::Scene& scene);
+  // The same with instances (instance_geometry.h): each octree's surfaces
+  // are built once and shared by its placements. A hit inside an instance
+  // names the object that shades it (the octree's own surface, or the
+  // outermost instance with a modifier) and carries the coordinates its
+  // patterns see (SurfaceHit::frame). `scene` must outlive the geometry.
+  static SceneGeometry build(const InstancedScene& scene);
 
   SceneGeometry(SceneGeometry&&) noexcept;
   SceneGeometry& operator=(SceneGeometry&&) noexcept;
@@ -55,8 +63,16 @@ class SceneGeometry {
   // vertex; negative radius, turned inside out; unknown orientation, ignored).
   const std::vector<std::string>& warnings() const;
 
+  // What the geometry holds: primitives stored (each octree's once, however
+  // many placements), and instance placements (nested ones flattened).
+  struct Stats {
+    std::size_t primitives = 0, placements = 0;
+  };
+  Stats stats() const;
+
  private:
   SceneGeometry();
+  static SceneGeometry buildFrom(const parser::Scene& scene, const InstancedScene* instanced);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -33,7 +33,7 @@ struct BrdfHit {
   rad::Color rdiff, tdiff;
   double rspec = 1, trans = .5, tspec = 1;  // BRTDfunc's stand-ins
   Vec3 pnorm;  // the perturbed normal, facing the ray
-  const FunctionTransform* transform = nullptr;
+  FunctionTransform transform;  // with the hit's instance frame, if any
 };
 
 // dirbrdf(): the coefficient of a light source in direction `l` (unit,
@@ -45,7 +45,7 @@ rad::Color sourceCoefficient(const BrdfHit& h, const Vec3& l, double omega) {
   if (ldot < 0 ? h.trans <= kTiny : h.trans >= 1.0 - kTiny) return out;  // wrong side
   out = scaled(ldot > 0 ? h.rdiff : h.tdiff, std::abs(ldot) * omega / kPi);
   if (ldot > 0 ? h.rspec <= kTiny : h.tspec <= kTiny) return out;  // diffuse only
-  const Vec3 d = functionDirection(*h.transform, l);
+  const Vec3 d = functionDirection(h.transform, l);
   const std::array<double, 4> given{d[0], d[1], d[2], omega};
   std::array<double, 3> f{};
   double b = 0;
@@ -111,7 +111,7 @@ RayEngine::Result RayEngine::shadeFunction(const FunctionMaterial& m, const Text
 
   BrdfHit h;
   h.function = &m;
-  h.transform = &m.transform;
+  h.transform = hit.frame ? framed(m.transform, hit) : m.transform;
   h.rspec = m.specularity;
   h.trans = m.transmissivity;
   h.tspec = m.trans_specular;
@@ -160,7 +160,7 @@ RayEngine::Result RayEngine::shadeBrtdf(const BrtdfMaterial& m, const Texturing&
 
   BrdfHit h;
   h.brtdf = &m;
-  h.transform = &m.transform;
+  h.transform = hit.frame ? framed(m.transform, hit) : m.transform;
   PatternState pattern = texture(tx, ray, hit, path);
   const bool textured = pattern.perturbation.squaredNorm() > kTiny * kTiny;
   double pdot = rod;

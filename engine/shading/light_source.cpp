@@ -469,7 +469,9 @@ LightSources buildLightSources(const parser::Scene& scene, const std::vector<Mat
   LightSources out;
   const auto& objects = scene.objects();
   std::vector<std::int32_t> mirrors;
-  for (std::size_t i = 0; i < objects.size(); ++i) {
+  // The scene's own objects only: as in Radiance (marksources() stops at
+  // nsceneobjs), what emits inside an instance glows but lights nothing.
+  for (std::size_t i = 0; i < scene.sceneObjectCount(); ++i) {
     const parser::Object& o = objects[i];
     if ((!parser::isSurface(o.type) && o.type != Type::source) || o.material == parser::kVoid) continue;
     const MaterialParams& params = materials[static_cast<std::size_t>(o.material)];

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "cal/builder.h"
+#include "engine/geometry/instance_geometry.h"
 #include "cal/error.h"
 #include "parser/error.h"
 #include "rad/error.h"
@@ -646,7 +647,9 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path,
   // materials themselves (alternates, sources).
   for (std::int32_t i = 0; i < n; ++i) {
     const parser::Object& o = at(i);
-    if (parser::isSurface(o.type) && o.modifier != parser::kVoid) walk(o.modifier);
+    // An instance's modifier shades what is in it (o_instance()).
+    if ((parser::isSurface(o.type) || o.type == parser::Type::instance) && o.modifier != parser::kVoid)
+      walk(o.modifier);
     else if (flags(i) & parser::kMaterial) walk(i);
   }
   for (std::int32_t i = 0; i < n; ++i)
@@ -779,10 +782,34 @@ cal::Context& threadContext(const cal::Program& program, std::uint64_t owner) {
 }
 
 
+}  // namespace
+
+FunctionTransform framed(const FunctionTransform& xf, const SurfaceHit& hit) {
+  const InstanceTransform& f = *hit.frame;
+  const auto mul = [](const auto& a, const auto& b) {
+    std::array<std::array<double, 4>, 4> r{};
+    for (std::size_t i = 0; i < 4; ++i)
+      for (std::size_t j = 0; j < 4; ++j)
+        r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j] + a[i][3] * b[3][j];
+    return r;
+  };
+  FunctionTransform r;
+  r.identity = false;
+  r.inverse.m = mul(f.inverse.m, xf.inverse.m);
+  r.inverse.scale = f.inverse.scale * xf.inverse.scale;
+  r.forward.m = mul(xf.forward.m, f.forward.m);
+  r.forward.scale = xf.forward.scale * f.forward.scale;
+  return r;
+}
+
+namespace {
+
 // chanvalue(): the ray variables in the function's coordinates.
-void channels(const PatternHit& at, const FunctionTransform& xf, std::array<double, kChannelCount>& c) {
+void channels(const PatternHit& at, const FunctionTransform& own, std::array<double, kChannelCount>& c) {
   const Ray& ray = *at.ray;
   const SurfaceHit& hit = *at.hit;
+  FunctionTransform in_instance;
+  const FunctionTransform& xf = hit.frame ? (in_instance = framed(own, hit)) : own;
   const auto& m = xf.inverse.m;
   const double sca = xf.inverse.scale;
   for (int n = 0; n < 3; ++n) {
@@ -928,12 +955,14 @@ void Patterns::applyStep(const Step& s, const PatternHit& at, PatternState& stat
       return;
     case Step::Kind::texture: {
       Vec3 d(v[0], v[1], v[2]);
-      if (!s.transform.identity) {
-        const auto& f = s.transform.forward.m;
+      FunctionTransform in_instance;
+      const FunctionTransform& xf = at.hit->frame ? (in_instance = framed(s.transform, *at.hit)) : s.transform;
+      if (!xf.identity) {
+        const auto& f = xf.forward.m;
         d = Vec3(d[0] * f[0][0] + d[1] * f[1][0] + d[2] * f[2][0], d[0] * f[0][1] + d[1] * f[1][1] + d[2] * f[2][1],
                  d[0] * f[0][2] + d[1] * f[1][2] + d[2] * f[2][2]);
       }
-      state.perturbation += d / s.transform.forward.scale;
+      state.perturbation += d / xf.forward.scale;
       return;
     }
     case Step::Kind::pattern_mixture: {
@@ -962,7 +991,8 @@ Patterns::MaterialScope Patterns::materialScope(const PatternHit& at, const Func
   scope.patterns_ = this;
   scope.args_ = args;
   channels(at, xf, scope.hosts_);
-  const Vec3 n = functionDirection(xf, v.perturbed_normal_world);
+  FunctionTransform in_instance;
+  const Vec3 n = functionDirection(at.hit->frame ? (in_instance = framed(xf, *at.hit)) : xf, v.perturbed_normal_world);
   scope.hosts_[kNxP] = n[0];
   scope.hosts_[kNyP] = n[1];
   scope.hosts_[kNzP] = n[2];

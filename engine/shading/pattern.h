@@ -55,6 +55,11 @@ struct FunctionTransform {
   bool identity = true;
 };
 
+// A function's transform as an instanced object's functions see it
+// (setfunc()'s rox): the scene's coordinates to the octree's (the hit's
+// frame), then the function's own. Only for hits with a frame.
+FunctionTransform framed(const FunctionTransform& xf, const SurfaceHit& hit);
+
 // A direction in a function's coordinates (the ray variables' D and N, the
 // light directions function materials are given): chanvalue()'s rule.
 inline Vec3 functionDirection(const FunctionTransform& xf, const Vec3& d) {

@@ -1,0 +1,220 @@
+#include "engine/geometry/instance_geometry.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+#include <string>
+
+#include "engine/geometry/geometry.h"
+#include "parser/error.h"
+#include "parser/xform.h"
+#include "rad/error.h"
+
+namespace engine {
+namespace {
+
+// Octree "files" for the tests: their scene text, read as the octree reader
+// would give it.
+using Files = std::map<std::string, std::string>;
+
+OctreeLoader loaderOf(const Files& files) {
+  return [files](const std::string& file, const parser::Place& where) {
+    const auto it = files.find(file);
+    if (it == files.end()) throw rad::IoError(where.loc, "cannot find octree file \"" + file + "\"");
+    return parser::parseText(it->second, file);
+  };
+}
+
+// A small model with every kind of surface, off the origin and asymmetric so
+// that a wrong transform shows.
+constexpr const char* kChair =
+    "void plastic red 0 0 5 .6 .1 .1 0 0\n"
+    "void plastic blue 0 0 5 .1 .1 .6 0 0\n"
+    "red polygon seat 0 0 12 0 0 .5  1 0 .5  1 .8 .5  0 .8 .5\n"
+    "blue polygon back 0 0 12 0 .8 .5  1 .8 .5  1 .8 1.4  0 .8 1.4\n"
+    "red sphere knob 0 0 4 .5 .4 1 .15\n"
+    "blue cylinder leg 0 0 7 .1 .1 0 .1 .1 .5 .05\n"
+    "blue cone foot 0 0 8 .9 .1 0 .9 .1 .5 .08 .03\n"
+    "red ring plate 0 0 8 .5 .4 .2 0 0 1 .05 .3\n";
+
+std::string xformed(const std::vector<std::string>& args, const std::string& text) {
+  std::vector<std::string> argv{"xform"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return parser::xform(argv, &text, {});
+}
+
+Ray ray(const Vec3& o, const Vec3& d) {
+  Ray r;
+  r.origin_world = o;
+  r.dir_world = d.normalized();
+  return r;
+}
+
+// Rays from around the scene towards points in it.
+std::vector<Ray> probes(const Vec3& lo, const Vec3& hi, int n) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Ray> out;
+  const Vec3 mid = 0.5 * (lo + hi);
+  const double r = (hi - lo).norm();
+  for (int i = 0; i < n; ++i) {
+    const Vec3 target(lo.x() + u(rng) * (hi.x() - lo.x()), lo.y() + u(rng) * (hi.y() - lo.y()),
+                      lo.z() + u(rng) * (hi.z() - lo.z()));
+    const Vec3 dir = Vec3(u(rng) - .5, u(rng) - .5, u(rng) - .5).normalized();
+    const Vec3 origin = mid + 1.5 * r * dir;
+    out.push_back(ray(origin, target - origin));
+  }
+  return out;
+}
+
+// Hits through instances against hits on the same scene flattened with
+// xform: same distance, normal and surface (told apart by name, as the two
+// object tables differ).
+void expectSameHits(const std::string& world, const Files& files, const std::string& flat_text) {
+  const parser::Scene scene = parser::parseText(world, "world.rad");
+  const auto instanced = InstancedScene::assemble(scene, loaderOf(files));
+  const SceneGeometry inst = SceneGeometry::build(*instanced);
+  const parser::Scene flat_scene = parser::parseText(flat_text, "flat.rad");
+  const SceneGeometry flat = SceneGeometry::build(flat_scene);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(inst.boundsMin()[k], flat.boundsMin()[k], 1e-9);
+    EXPECT_NEAR(inst.boundsMax()[k], flat.boundsMax()[k], 1e-9);
+  }
+  int hits = 0;
+  for (const Ray& r : probes(flat.boundsMin(), flat.boundsMax(), 4000)) {
+    const auto a = inst.intersect(r);
+    const auto b = flat.intersect(r);
+    ASSERT_EQ(a.has_value(), b.has_value());
+    if (!a) continue;
+    ++hits;
+    EXPECT_NEAR(a->t, b->t, 1e-9 * (1 + b->t));
+    EXPECT_NEAR((a->normal_world - b->normal_world).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((a->point_world - b->point_world).norm(), 0.0, 1e-9 * (1 + b->t));
+    EXPECT_EQ(a->flat, b->flat);
+    const parser::Object& oa = instanced->objects().objects()[static_cast<std::size_t>(a->object)];
+    const parser::Object& ob = flat_scene.objects()[static_cast<std::size_t>(b->object)];
+    EXPECT_EQ(oa.name, ob.name);
+    EXPECT_EQ(inst.occluded(r), flat.occluded(r));
+  }
+  EXPECT_GT(hits, 1000);  // the probes do reach the surfaces
+}
+
+TEST(Instance, TransformedInstanceHitsAsFlattened) {
+  const std::vector<std::string> a{"-rz", "30", "-s", "2.5", "-t", "3", "-1", ".5"};
+  const std::vector<std::string> b{"-rx", "90", "-ry", "-20", "-s", ".4", "-t", "-2", "0", "1"};
+  std::string world = "void instance one 9 chair.oct";
+  for (const auto& w : a) world += " " + w;
+  world += "\n0\n0\nvoid instance two 11 chair.oct";
+  for (const auto& w : b) world += " " + w;
+  world += "\n0\n0\n";
+  expectSameHits(world, {{"chair.oct", kChair}}, xformed(a, kChair) + xformed(b, kChair));
+}
+
+TEST(Instance, MirroredInstanceHitsAsFlattened) {
+  const std::vector<std::string> a{"-mx", "-rz", "10", "-t", "1", "0", "0"};
+  std::string world = "void instance m 8 chair.oct";
+  for (const auto& w : a) world += " " + w;
+  world += "\n0\n0\n";
+  expectSameHits(world, {{"chair.oct", kChair}}, xformed(a, kChair));
+}
+
+TEST(Instance, NestedInstancesHitAsFlattened) {
+  // room.oct holds the chair's surfaces twice by instance, and a floor.
+  const std::string room =
+      "void plastic grey 0 0 5 .5 .5 .5 0 0\n"
+      "grey polygon floor 0 0 12 -3 -3 0  3 -3 0  3 3 0  -3 3 0\n"
+      "void instance c1 3 chair.oct -rz 90\n0\n0\n"
+      "void instance c2 7 chair.oct -s 1.5 -t 1 1 0\n0\n0\n";
+  const std::string world =
+      "void instance r1 5 room.oct -t 10 0 0\n0\n0\n"
+      "void instance r2 9 room.oct -rz 45 -s 2 -t 0 8 1\n0\n0\n";
+  const std::string flat_room = xformed({"-rz", "90"}, kChair) + xformed({"-s", "1.5", "-t", "1", "1", "0"}, kChair);
+  // Flattened as Radiance's xform would: the room's own floor, and its chairs.
+  const std::string room_flat = std::string("void plastic grey 0 0 5 .5 .5 .5 0 0\n") +
+                                "grey polygon floor 0 0 12 -3 -3 0  3 -3 0  3 3 0  -3 3 0\n" + flat_room;
+  const std::string flat =
+      xformed({"-t", "10", "0", "0"}, room_flat) + xformed({"-rz", "45", "-s", "2", "-t", "0", "8", "1"}, room_flat);
+  expectSameHits(world, {{"chair.oct", kChair}, {"room.oct", room}}, flat);
+}
+
+TEST(Instance, InstancesShareTheOctreesGeometry) {
+  std::string world;
+  for (int i = 0; i < 1000; ++i)
+    world += "void instance i" + std::to_string(i) + " 5 chair.oct -t " + std::to_string(i % 40) + " " +
+             std::to_string(i / 40) + " 0\n0\n0\n";
+  const parser::Scene scene = parser::parseText(world, "world.rad");
+  const auto instanced = InstancedScene::assemble(scene, loaderOf({{"chair.oct", kChair}}));
+  const SceneGeometry g = SceneGeometry::build(*instanced);
+  const SceneGeometry one = SceneGeometry::build(parser::parseText(kChair, "chair.rad"));
+  EXPECT_EQ(g.stats().placements, 1000u);
+  EXPECT_EQ(g.stats().primitives, one.stats().primitives);  // stored once
+  EXPECT_EQ(instanced->octrees().size(), 1u);                // loaded once
+  // ... and still hit everywhere: the last chair's seat from above.
+  const auto h = g.intersect(ray({39 % 40 + .5, 24 + .2, 5}, {0, 0, -1}));
+  ASSERT_TRUE(h);
+  EXPECT_NEAR(h->t, 4.5, 1e-12);
+}
+
+TEST(Instance, ModifierOfTheInstanceShadesWhatIsInIt) {
+  const std::string world =
+      "void plastic gold 0 0 5 .8 .6 .1 0 0\n"
+      "gold instance dressed 5 chair.oct -t 5 0 0\n0\n0\n"
+      "void instance bare 5 chair.oct -t 0 0 0\n0\n0\n";
+  const parser::Scene scene = parser::parseText(world, "world.rad");
+  const auto instanced = InstancedScene::assemble(scene, loaderOf({{"chair.oct", kChair}}));
+  const SceneGeometry g = SceneGeometry::build(*instanced);
+  const auto& objects = instanced->objects().objects();
+  const auto dressed = g.intersect(ray({5.5, .4, 3}, {0, 0, -1}));
+  ASSERT_TRUE(dressed);
+  EXPECT_EQ(objects[static_cast<std::size_t>(dressed->object)].name, "dressed");
+  EXPECT_EQ(dressed->frame, nullptr);  // o_instance(): its patterns see scene coordinates
+  const auto bare = g.intersect(ray({.5, .4, 3}, {0, 0, -1}));
+  ASSERT_TRUE(bare);
+  const parser::Object& seat = objects[static_cast<std::size_t>(bare->object)];
+  EXPECT_EQ(seat.name, "knob");  // the knob sits above the seat
+  EXPECT_EQ(instanced->objects().modifierName(seat.modifier), "red");
+  ASSERT_NE(bare->frame, nullptr);  // the octree's coordinates
+  EXPECT_NEAR(bare->frame->forward.m[3][0], 0.0, 0.0);
+  // The octree's objects are not the scene's own: no light source is looked
+  // for among them, no name is found.
+  EXPECT_EQ(instanced->objects().sceneObjectCount(), 3u);
+  EXPECT_EQ(instanced->objects().findModifier("red"), parser::kVoid);
+}
+
+TEST(Instance, CycleIsAnErrorNamingTheFileAndObject) {
+  const Files files{{"a.oct", "void instance back 1 b.oct\n0\n0\n"}, {"b.oct", "void instance loop 1 a.oct\n0\n0\n"}};
+  const parser::Scene scene = parser::parseText("void instance top 1 a.oct\n0\n0\n", "world.rad");
+  try {
+    (void)InstancedScene::assemble(scene, loaderOf(files));
+    FAIL() << "no error";
+  } catch (const parser::SceneError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("b.oct"), std::string::npos) << what;
+    EXPECT_NE(what.find("instance 'loop'"), std::string::npos) << what;
+    EXPECT_NE(what.find("instance cycle: a.oct -> b.oct -> a.oct"), std::string::npos) << what;
+  }
+  const parser::Scene self = parser::parseText("void instance top 1 s.oct\n0\n0\n", "world.rad");
+  EXPECT_THROW((void)InstancedScene::assemble(self, loaderOf({{"s.oct", "void instance me 1 s.oct\n0\n0\n"}})),
+               parser::SceneError);
+}
+
+TEST(Instance, MissingOctreeAndBadTransform) {
+  const parser::Scene missing = parser::parseText("void instance top 1 gone.oct\n0\n0\n", "world.rad");
+  EXPECT_THROW((void)InstancedScene::assemble(missing, loaderOf({})), rad::IoError);
+  const parser::Scene bad = parser::parseText("void instance top 3 chair.oct -t 1\n0\n0\n", "world.rad");
+  try {
+    (void)InstancedScene::assemble(bad, loaderOf({{"chair.oct", kChair}}));
+    FAIL() << "no error";
+  } catch (const parser::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("world.rad:1: instance 'top': bad transform"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Instance, WithoutALoaderInstancesAreRefused) {
+  EXPECT_THROW((void)SceneGeometry::build(parser::parseText("void instance top 1 a.oct\n0\n0\n", "w.rad")),
+               parser::SceneError);
+}
+
+}  // namespace
+}  // namespace engine
