@@ -89,7 +89,9 @@ std::unique_ptr<InstancedScene> InstancedScene::assemble(const parser::Scene& wo
         s.octree_of_[static_cast<std::size_t>(i)] = it->second;
         continue;
       }
-      parser::Scene octree = load(file, s.objects_.place(o));
+      parser::Place where = s.objects_.place(o);
+      where.within = where.explain("instance '" + std::string(o.name) + "'");
+      parser::Scene octree = load(file, where);
       const auto index = static_cast<std::int32_t>(s.octrees_.size());
       const std::int32_t begin = s.objects_.append(std::move(octree));
       const auto stop = static_cast<std::int32_t>(s.objects_.objects().size());

@@ -26,9 +26,10 @@
 namespace engine {
 
 // Reads the octree an instance names, as a scene: `file` is the instance's
-// first string argument, `where` the instance's place (for messages). Throws
-// (parser::SceneError, rad::IoError, rad::FormatError) naming the file when
-// it is missing or bad.
+// first string argument, `where` names the instance for messages
+// (where.explain(reason) is "instance 'name': reason" at the instance's
+// place). Throws (parser::SceneError, rad::IoError, rad::FormatError) naming
+// the file when it is missing or bad.
 using OctreeLoader = std::function<parser::Scene(const std::string& file, const parser::Place& where)>;
 
 // An xform transform with its inverse, as Radiance's FULLXF: `forward` takes

@@ -21,7 +21,7 @@ using Files = std::map<std::string, std::string>;
 OctreeLoader loaderOf(const Files& files) {
   return [files](const std::string& file, const parser::Place& where) {
     const auto it = files.find(file);
-    if (it == files.end()) throw rad::IoError(where.loc, "cannot find octree file \"" + file + "\"");
+    if (it == files.end()) throw rad::IoError(where.loc, where.explain("cannot find octree file \"" + file + "\""));
     return parser::parseText(it->second, file);
   };
 }
@@ -201,7 +201,14 @@ TEST(Instance, CycleIsAnErrorNamingTheFileAndObject) {
 
 TEST(Instance, MissingOctreeAndBadTransform) {
   const parser::Scene missing = parser::parseText("void instance top 1 gone.oct\n0\n0\n", "world.rad");
-  EXPECT_THROW((void)InstancedScene::assemble(missing, loaderOf({})), rad::IoError);
+  try {
+    (void)InstancedScene::assemble(missing, loaderOf({}));
+    FAIL() << "no error";
+  } catch (const rad::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("world.rad:1: instance 'top': cannot find octree file \"gone.oct\""),
+              std::string::npos)
+        << e.what();
+  }
   const parser::Scene bad = parser::parseText("void instance top 3 chair.oct -t 1\n0\n0\n", "world.rad");
   try {
     (void)InstancedScene::assemble(bad, loaderOf({{"chair.oct", kChair}}));
