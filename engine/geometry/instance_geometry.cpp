@@ -10,17 +10,6 @@
 namespace engine {
 namespace {
 
-using Matrix = std::array<std::array<double, 4>, 4>;
-
-// Row vectors, as xform's: p' = p a b applies a first.
-Matrix multiply(const Matrix& a, const Matrix& b) {
-  Matrix r{};
-  for (std::size_t i = 0; i < 4; ++i)
-    for (std::size_t j = 0; j < 4; ++j)
-      r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j] + a[i][3] * b[3][j];
-  return r;
-}
-
 // An xform transform is a similarity (rotations, mirrors, a uniform scale s,
 // a translation): its linear part L has L^-1 = L^T / s^2.
 parser::Transform inverseOf(const parser::Transform& f) {
@@ -50,13 +39,19 @@ InstanceTransform instanceTransform(const parser::Scene& scene, const parser::Ob
   return xf;
 }
 
-InstanceTransform compose(const InstanceTransform& inner, const InstanceTransform& outer) {
-  InstanceTransform r;
-  r.forward.m = multiply(inner.forward.m, outer.forward.m);
-  r.forward.scale = inner.forward.scale * outer.forward.scale;
-  r.inverse.m = multiply(outer.inverse.m, inner.inverse.m);
-  r.inverse.scale = outer.inverse.scale * inner.inverse.scale;
+parser::Transform chain(const parser::Transform& first, const parser::Transform& second) {
+  parser::Transform r;
+  const auto& a = first.m;
+  const auto& b = second.m;
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = 0; j < 4; ++j)
+      r.m[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j] + a[i][3] * b[3][j];
+  r.scale = first.scale * second.scale;
   return r;
+}
+
+InstanceTransform compose(const InstanceTransform& inner, const InstanceTransform& outer) {
+  return {chain(inner.forward, outer.forward), chain(outer.inverse, inner.inverse)};
 }
 
 std::unique_ptr<InstancedScene> InstancedScene::assemble(const parser::Scene& world, const OctreeLoader& load) {

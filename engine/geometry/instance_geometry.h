@@ -40,6 +40,10 @@ struct InstanceTransform {
   parser::Transform inverse;
 };
 
+// `first` then `second` (row vectors, as xform's: p first second), scales
+// multiplied.
+parser::Transform chain(const parser::Transform& first, const parser::Transform& second);
+
 // Parses an instance's transform (string arguments 1...). Throws
 // parser::SceneError "bad transform" naming the object.
 InstanceTransform instanceTransform(const parser::Scene& scene, const parser::Object& o);

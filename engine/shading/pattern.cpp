@@ -799,20 +799,7 @@ ThreadContext& threadState(const cal::Program& program, std::uint64_t owner) {
 
 FunctionTransform framed(const FunctionTransform& xf, const SurfaceHit& hit) {
   const InstanceTransform& f = *hit.frame;
-  const auto mul = [](const auto& a, const auto& b) {
-    std::array<std::array<double, 4>, 4> r{};
-    for (std::size_t i = 0; i < 4; ++i)
-      for (std::size_t j = 0; j < 4; ++j)
-        r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j] + a[i][3] * b[3][j];
-    return r;
-  };
-  FunctionTransform r;
-  r.identity = false;
-  r.inverse.m = mul(f.inverse.m, xf.inverse.m);
-  r.inverse.scale = f.inverse.scale * xf.inverse.scale;
-  r.forward.m = mul(xf.forward.m, f.forward.m);
-  r.forward.scale = xf.forward.scale * f.forward.scale;
-  return r;
+  return {chain(f.inverse, xf.inverse), chain(xf.forward, f.forward), false};
 }
 
 namespace {
