@@ -9,8 +9,6 @@
 
 namespace engine {
 
-struct InstanceTransform;  // engine/geometry/instance_geometry.h
-
 using rad::kHuge;
 using rad::kPi;
 using rad::kTiny;
@@ -26,6 +24,8 @@ struct Ray {
   double tmax = std::numeric_limits<double>::infinity();
 };
 
+struct FunctionTransform;  // engine/shading/pattern.h
+
 struct SurfaceHit {
   double t = 0.0;  // distance from the ray origin, world units
   Vec3 point_world;
@@ -36,10 +36,19 @@ struct SurfaceHit {
   Vec3 normal_world;
   std::int32_t object = -1;  // index into parser::Scene::objects() of the surface
   bool flat = false;         // polygon or ring (Radiance's "flat" surfaces)
-  // Inside an instance: the coordinates the object's patterns see (the
-  // octree's, Radiance's rox), their transform to the scene's; null when
-  // they are the scene's own.
-  const InstanceTransform* frame = nullptr;
+
+  // Set by mesh triangles (Radiance's o_mesh): the interpolated vertex
+  // normal's difference from normal_world (Radiance's pert, before any
+  // texture); the local (u,v) coordinates (Lu Lv; 0 without); the triangle's
+  // own material when the mesh object's modifier is void (an object index;
+  // -1: the object's modifier shades), and then the mesh's transform, the
+  // coordinates patterns on that material work in (Radiance's rox).
+  // Inside an instance whose objects keep their own materials, `placement`
+  // is the octree's transform (instance_geometry.h), for the same reason.
+  Vec3 perturbation = Vec3::Zero();
+  Vec2 uv = Vec2::Zero();
+  std::int32_t modifier = -1;
+  const FunctionTransform* placement = nullptr;
 
   // Radiance's rod: > 0 when the ray hit the front side.
   double rod(const Ray& ray) const { return -ray.dir_world.dot(normal_world); }

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "engine/geometry/instance_geometry.h"
+#include "engine/geometry/mesh_geometry.h"
 #include "engine/geometry/shapes.h"
 #include "engine/geometry/triangulate.h"
 #include "parser/error.h"
@@ -70,6 +71,9 @@ struct GeometryData {
   ShapeSet<Sphere> spheres;
   ShapeSet<Cone> cones;
   ShapeSet<Ring> rings;
+  ShapeSet<MeshFacet> mesh_facets;
+  MeshPlacements mesh_placements;
+  unsigned mesh_geometry = RTC_INVALID_GEOMETRY_ID;
   std::vector<TieKey> tie;  // per scene object
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   Box padded_box{Vec3::Zero(), Vec3::Zero()};
@@ -215,9 +219,10 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
   reinterpret_cast<RTCRay*>(args->ray)->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded"
 }
 
+// Returns the geometry's ID (RTC_INVALID_GEOMETRY_ID when the set is empty).
 template <class Shape, bool kFlat>
-void attach(RTCDevice device, RTCScene scene, ShapeSet<Shape>& set, const Vec3& pad) {
-  if (set.shapes.empty()) return;
+unsigned attach(RTCDevice device, RTCScene scene, ShapeSet<Shape>& set, const Vec3& pad) {
+  if (set.shapes.empty()) return RTC_INVALID_GEOMETRY_ID;
   set.padded.resize(set.boxes.size());
   for (std::size_t i = 0; i < set.boxes.size(); ++i) {
     const Vec3 lo = set.boxes[i].lo - pad, hi = set.boxes[i].hi + pad;
@@ -231,8 +236,9 @@ void attach(RTCDevice device, RTCScene scene, ShapeSet<Shape>& set, const Vec3& 
   rtcSetGeometryIntersectFunction(geom, &intersectCallback<Shape, kFlat>);
   rtcSetGeometryOccludedFunction(geom, &occludedCallback<Shape>);
   rtcCommitGeometry(geom);
-  rtcAttachGeometry(scene, geom);
+  const unsigned id = rtcAttachGeometry(scene, geom);
   rtcReleaseGeometry(geom);
+  return id;
 }
 
 // Reads the scene's surfaces into the shape sets, with Radiance's checks.
@@ -240,8 +246,10 @@ class Builder {
  public:
   // Objects [first, end) of `scene` into `out`; `tie` covers all of them.
   // `instanced`: instances are placed by the caller (else refused).
-  Builder(const parser::Scene& scene, GeometryData& out, std::vector<TieKey>& tie, bool instanced)
-      : scene_(scene), out_(out), tie_(tie), instanced_(instanced) {}
+  // `in_octree`: the objects are an instanced octree's.
+  Builder(const parser::Scene& scene, GeometryData& out, std::vector<TieKey>& tie, bool instanced,
+          bool in_octree = false)
+      : scene_(scene), out_(out), tie_(tie), instanced_(instanced), in_octree_(in_octree) {}
 
   void run(std::size_t first, std::size_t end) {
     const auto& objects = scene_.objects();
@@ -256,15 +264,18 @@ class Builder {
         case Type::cylinder: case Type::tube: cylinder(o, index); break;
         case Type::ring: ring(o, index); break;
         case Type::source: out_.sources.push_back(index); break;
+        case Type::mesh:
+          if (in_octree_)
+            fail(o, o.type, "a mesh inside an instanced octree is not supported yet");
+          addMesh(scene_, index, out_.mesh_facets.shapes, out_.mesh_facets.boxes, out_.mesh_placements);
+          break;
         case Type::instance:
           if (instanced_) break;
-          [[fallthrough]];
-        case Type::mesh:
           throw parser::SceneError("type '" + std::string(parser::typeName(o.type)) +
                                    "' not supported yet: first used at " + scene_.location(o));
         default: break;  // modifiers
       }
-      if (parser::isSurface(o.type) || o.type == Type::instance) {
+      if (parser::isSurface(o.type) || o.type == Type::mesh || o.type == Type::instance) {
         TieKey& key = tie_[i];
         key.modifier = o.modifier;
         if (o.material != parser::kVoid) {
@@ -424,6 +435,7 @@ class Builder {
   GeometryData& out_;
   std::vector<TieKey>& tie_;
   bool instanced_;
+  bool in_octree_;
 };
 
 template <class Shape>
@@ -453,12 +465,13 @@ bool growAll(const GeometryData& g, Vec3& lo, Vec3& hi) {
   growBounds(g.spheres, lo, hi, any);
   growBounds(g.cones, lo, hi, any);
   growBounds(g.rings, lo, hi, any);
+  growBounds(g.mesh_facets, lo, hi, any);
   return any;
 }
 
 bool hasShapes(const GeometryData& g) {
   return !g.triangles.shapes.empty() || !g.spheres.shapes.empty() || !g.cones.shapes.empty() ||
-         !g.rings.shapes.empty();
+         !g.rings.shapes.empty() || !g.mesh_facets.shapes.empty();
 }
 
 // Padding for Embree's float boxes: float rounding of the coordinates and of
@@ -476,6 +489,7 @@ RTCScene newShapeScene(RTCDevice device, GeometryData& g, const Vec3& pad) {
   attach<Sphere, false>(device, scene, g.spheres, pad);
   attach<Cone, false>(device, scene, g.cones, pad);
   attach<Ring, true>(device, scene, g.rings, pad);
+  g.mesh_geometry = attach<MeshFacet, false>(device, scene, g.mesh_facets, pad);
   return scene;
 }
 
@@ -504,7 +518,7 @@ SceneGeometry SceneGeometry::buildFrom(const parser::Scene& scene, const Instanc
   if (instanced) {
     for (const InstancedOctree& oct : instanced->octrees()) {
       auto o = std::make_unique<GeometryData>();
-      Builder(scene, *o, m.tie, true).run(static_cast<std::size_t>(oct.first), static_cast<std::size_t>(oct.end));
+      Builder(scene, *o, m.tie, true, true).run(static_cast<std::size_t>(oct.first), static_cast<std::size_t>(oct.end));
       growAll(*o, o->lo, o->hi);
       m.warnings.insert(m.warnings.end(), o->warnings.begin(), o->warnings.end());
       m.octrees.push_back(std::move(o));
@@ -626,7 +640,9 @@ std::optional<SurfaceHit> SceneGeometry::intersect(const Ray& ray) const {
   hit.flat = ctx.flat;
   if (ctx.placement >= 0) {
     const Placement& p = m.placements[static_cast<std::size_t>(ctx.placement)];
-    if (p.framed) hit.frame = &p.frame;
+    if (p.framed) hit.placement = &p.frame;
+  } else if (rh.hit.geomID == m.mesh_geometry && m.mesh_geometry != RTC_INVALID_GEOMETRY_ID) {
+    finishMeshHit(m.mesh_placements, m.mesh_facets.shapes[rh.hit.primID], hit);
   }
   return hit;
 }
@@ -649,7 +665,8 @@ const std::vector<std::string>& SceneGeometry::warnings() const { return impl_->
 SceneGeometry::Stats SceneGeometry::stats() const {
   Stats s;
   const auto count = [](const GeometryData& g) {
-    return g.triangles.shapes.size() + g.spheres.shapes.size() + g.cones.shapes.size() + g.rings.shapes.size();
+    return g.triangles.shapes.size() + g.spheres.shapes.size() + g.cones.shapes.size() + g.rings.shapes.size() +
+           g.mesh_facets.shapes.size();
   };
   s.primitives = count(*impl_);
   for (const auto& o : impl_->octrees) s.primitives += count(*o);

@@ -122,22 +122,25 @@ std::vector<Placement> flattenInstances(const InstancedScene& scene, std::size_t
       const InstanceTransform& own = scene.transformOf(i);
       p.transform = level.to_world ? compose(own, *level.to_world) : own;
       p.shading_object = level.shading_object;
+      const InstanceTransform* frame = nullptr;
       if (p.shading_object < 0 && o.modifier != parser::kVoid) {
         p.shading_object = i;  // shaded in its own level's coordinates
-        if (level.to_world) p.frame = *level.to_world, p.framed = true;
+        frame = level.to_world;
       } else if (p.shading_object >= 0) {
-        if (level.frame) p.frame = *level.frame, p.framed = true;
+        frame = level.frame;
       } else {
-        p.frame = p.transform, p.framed = true;
+        frame = &p.transform;
+      }
+      // Pointers into `out` would move as it grows: the nested level keeps copies.
+      const InstanceTransform to_world = p.transform;
+      const InstanceTransform frame_copy = frame ? *frame : InstanceTransform{};
+      if (frame) {
+        p.frame = FunctionTransform{frame->inverse, frame->forward, false};
+        p.framed = true;
       }
       out.push_back(p);
-      const std::size_t at = out.size() - 1;
       const InstancedOctree& oct = scene.octrees()[static_cast<std::size_t>(p.octree)];
-      // Pointers into `out` would move as it grows: the nested level keeps copies.
-      const InstanceTransform to_world = out[at].transform;
-      const InstanceTransform frame = out[at].frame;
-      const bool framed = out[at].framed;
-      Level inner{&to_world, out[at].shading_object, framed ? &frame : nullptr};
+      Level inner{&to_world, p.shading_object, frame ? &frame_copy : nullptr};
       self(self, oct.first, oct.end, inner);
     }
   };

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "engine/ray.h"
+#include "engine/shading/pattern.h"
 #include "parser/scene.h"
 #include "parser/xform.h"
 
@@ -98,9 +99,9 @@ struct Placement {
   // on the path wins. -1 when none: the hit objects keep their own materials.
   std::int32_t shading_object = -1;
   // The coordinates the shaded object's patterns see (Radiance's rox): the
-  // object's own level's, to scene coordinates. `framed` is false when they
-  // are the scene's.
-  InstanceTransform frame;
+  // object's own level's, to scene coordinates (SurfaceHit::placement).
+  // `framed` is false when they are the scene's.
+  FunctionTransform frame;
   bool framed = false;
 };
 

@@ -168,14 +168,14 @@ TEST(Instance, ModifierOfTheInstanceShadesWhatIsInIt) {
   const auto dressed = g.intersect(ray({5.5, .4, 3}, {0, 0, -1}));
   ASSERT_TRUE(dressed);
   EXPECT_EQ(objects[static_cast<std::size_t>(dressed->object)].name, "dressed");
-  EXPECT_EQ(dressed->frame, nullptr);  // o_instance(): its patterns see scene coordinates
+  EXPECT_EQ(dressed->placement, nullptr);  // o_instance(): its patterns see scene coordinates
   const auto bare = g.intersect(ray({.5, .4, 3}, {0, 0, -1}));
   ASSERT_TRUE(bare);
   const parser::Object& seat = objects[static_cast<std::size_t>(bare->object)];
   EXPECT_EQ(seat.name, "knob");  // the knob sits above the seat
   EXPECT_EQ(instanced->objects().modifierName(seat.modifier), "red");
-  ASSERT_NE(bare->frame, nullptr);  // the octree's coordinates
-  EXPECT_NEAR(bare->frame->forward.m[3][0], 0.0, 0.0);
+  ASSERT_NE(bare->placement, nullptr);  // the octree's coordinates
+  EXPECT_NEAR(bare->placement->forward.m[3][0], 0.0, 0.0);
   // The octree's objects are not the scene's own: no light source is looked
   // for among them, no name is found.
   EXPECT_EQ(instanced->objects().sceneObjectCount(), 3u);
@@ -216,6 +216,42 @@ TEST(Instance, MissingOctreeAndBadTransform) {
   } catch (const parser::SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("world.rad:1: instance 'top': bad transform"), std::string::npos) << e.what();
   }
+}
+
+TEST(Instance, MeshesOfTheSceneStayBesideInstances) {
+  // The scene's mesh keeps its mesh file (and the modifiers stored in it)
+  // when the octrees' objects are appended after it.
+  const std::string mesh = "void plastic bandmat 0 0 5 .5 .5 .5 0 0\nvoid mesh m 1 " CAPICT_SOURCE_DIR
+                           "/tests/data/meshes/flat.rtm\n0\n0\n";
+  const parser::Scene alone = parser::parseText(mesh, "mesh.rad");
+  const parser::Scene with = parser::parseText(mesh + "void instance far 5 chair.oct -t 10 0 0\n0\n0\n", "w.rad");
+  const auto instanced = InstancedScene::assemble(with, loaderOf({{"chair.oct", kChair}}));
+  const SceneGeometry a = SceneGeometry::build(alone), b = SceneGeometry::build(*instanced);
+  int hits = 0;
+  for (const Ray& r : probes(a.boundsMin(), a.boundsMax(), 500)) {
+    const auto ha = a.intersect(r), hb = b.intersect(r);
+    ASSERT_EQ(ha.has_value(), hb.has_value());
+    if (!ha) continue;
+    ++hits;
+    EXPECT_EQ(ha->t, hb->t);
+    EXPECT_EQ(ha->object, hb->object);
+    // The mesh's stored modifiers follow all the scene text's objects, the instance too.
+    ASSERT_GE(ha->modifier, 0);
+    ASSERT_GE(hb->modifier, 0);
+    EXPECT_EQ(alone.objects()[static_cast<std::size_t>(ha->modifier)].name,
+              instanced->objects().objects()[static_cast<std::size_t>(hb->modifier)].name);
+  }
+  EXPECT_GT(hits, 50);
+}
+
+TEST(Instance, MeshInsideAnInstancedOctreeIsRefused) {
+  const std::string octree = "void mesh m 1 " CAPICT_SOURCE_DIR "/tests/data/meshes/flat.rtm\n0\n0\n";
+  const parser::Scene scene = parser::parseText("void instance i 1 m.oct\n0\n0\n", "w.rad");
+  const auto loader = [&](const std::string&, const parser::Place&) {
+    return parser::parseText("void plastic bandmat 0 0 5 .5 .5 .5 0 0\n" + octree, "m.oct");
+  };
+  const auto instanced = InstancedScene::assemble(scene, loader);
+  EXPECT_THROW((void)SceneGeometry::build(*instanced), parser::SceneError);
 }
 
 TEST(Instance, WithoutALoaderInstancesAreRefused) {

@@ -33,7 +33,7 @@ struct BrdfHit {
   rad::Color rdiff, tdiff;
   double rspec = 1, trans = .5, tspec = 1;  // BRTDfunc's stand-ins
   Vec3 pnorm;  // the perturbed normal, facing the ray
-  FunctionTransform transform;  // with the hit's instance frame, if any
+  FunctionTransform transform;  // the material's, after a mesh's (placedTransform())
 };
 
 // dirbrdf(): the coefficient of a light source in direction `l` (unit,
@@ -111,7 +111,7 @@ RayEngine::Result RayEngine::shadeFunction(const FunctionMaterial& m, const Text
 
   BrdfHit h;
   h.function = &m;
-  h.transform = hit.frame ? framed(m.transform, hit) : m.transform;
+  h.transform = placedTransform(m.transform, hit);
   h.rspec = m.specularity;
   h.trans = m.transmissivity;
   h.tspec = m.trans_specular;
@@ -119,7 +119,7 @@ RayEngine::Result RayEngine::shadeFunction(const FunctionMaterial& m, const Text
   h.mcolor = mul(m.color, pattern.color);
   h.rdiff = scaled(h.mcolor, 1.0 - h.trans - h.rspec);
   h.tdiff = scaled(h.mcolor, h.trans - h.tspec);
-  h.scope = patterns_.materialScope(patternHit(ray, facing, path), m.transform, m.args, {h.pnorm, pdot, h.mcolor});
+  h.scope = patterns_.materialScope(patternHit(ray, facing, path), h.transform, m.args, {h.pnorm, pdot, h.mcolor});
 
   // The specular share goes with the ambient: no specular rays are traced.
   Accum acc{{}, split};
@@ -160,7 +160,7 @@ RayEngine::Result RayEngine::shadeBrtdf(const BrtdfMaterial& m, const Texturing&
 
   BrdfHit h;
   h.brtdf = &m;
-  h.transform = hit.frame ? framed(m.transform, hit) : m.transform;
+  h.transform = placedTransform(m.transform, hit);
   PatternState pattern = texture(tx, ray, hit, path);
   const bool textured = pattern.perturbation.squaredNorm() > kTiny * kTiny;
   double pdot = rod;
@@ -171,7 +171,7 @@ RayEngine::Result RayEngine::shadeBrtdf(const BrtdfMaterial& m, const Texturing&
   h.rdiff = mul(rod > 0 ? m.front_diffuse : m.back_diffuse, h.mcolor);
   h.tdiff = mul(m.transmitted_diffuse, h.mcolor);
   const bool reflects = maxChannel(h.rdiff) > kTiny, transmits = maxChannel(h.tdiff) > kTiny;
-  h.scope = patterns_.materialScope(patternHit(ray, hit, path), m.transform, m.args, {h.pnorm, pdot, h.mcolor});
+  h.scope = patterns_.materialScope(patternHit(ray, hit, path), h.transform, m.args, {h.pnorm, pdot, h.mcolor});
   // A colour from three expressions; false on a compute error.
   const auto color_of = [&](const std::array<cal::ExpressionId, 3>& e, rad::Color& c) {
     for (int i = 0; i < 3; ++i) {
