@@ -4,32 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 #include <string>
 
+#include "engine/geometry/instance_test_support.h"
 #include "engine/tracer.h"
 #include "parser/scene.h"
-#include "parser/xform.h"
-#include "rad/error.h"
 
 namespace engine {
 namespace {
 
-using Files = std::map<std::string, std::string>;
-
-OctreeLoader loaderOf(const Files& files) {
-  return [files](const std::string& file, const parser::Place& where) {
-    const auto it = files.find(file);
-    if (it == files.end()) throw rad::IoError(where.loc, "cannot find octree file \"" + file + "\"");
-    return parser::parseText(it->second, file);
-  };
-}
-
-std::string xformed(const std::vector<std::string>& args, const std::string& text) {
-  std::vector<std::string> argv{"xform"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  return parser::xform(argv, &text, {});
-}
+using instance_test::Files;
+using instance_test::loaderOf;
+using instance_test::xformed;
 
 // Patterns in the octree's own coordinates (xform gives them the transform
 // when flattening; an instance must give them the same coordinates).

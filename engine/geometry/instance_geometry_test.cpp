@@ -2,29 +2,20 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
 #include <random>
 #include <string>
 
 #include "engine/geometry/geometry.h"
+#include "engine/geometry/instance_test_support.h"
 #include "parser/error.h"
-#include "parser/xform.h"
 #include "rad/error.h"
 
 namespace engine {
 namespace {
 
-// Octree "files" for the tests: their scene text, read as the octree reader
-// would give it.
-using Files = std::map<std::string, std::string>;
-
-OctreeLoader loaderOf(const Files& files) {
-  return [files](const std::string& file, const parser::Place& where) {
-    const auto it = files.find(file);
-    if (it == files.end()) throw rad::IoError(where.loc, where.explain("cannot find octree file \"" + file + "\""));
-    return parser::parseText(it->second, file);
-  };
-}
+using instance_test::Files;
+using instance_test::loaderOf;
+using instance_test::xformed;
 
 // A small model with every kind of surface, off the origin and asymmetric so
 // that a wrong transform shows.
@@ -38,11 +29,6 @@ constexpr const char* kChair =
     "blue cone foot 0 0 8 .9 .1 0 .9 .1 .5 .08 .03\n"
     "red ring plate 0 0 8 .5 .4 .2 0 0 1 .05 .3\n";
 
-std::string xformed(const std::vector<std::string>& args, const std::string& text) {
-  std::vector<std::string> argv{"xform"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  return parser::xform(argv, &text, {});
-}
 
 Ray ray(const Vec3& o, const Vec3& d) {
   Ray r;
