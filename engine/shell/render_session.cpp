@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "engine/shell/octree_loader.h"
 #include "engine/shell/picture_output.h"
 #include "engine/shell/progress.h"
 #include "rad/error.h"
@@ -59,7 +60,7 @@ void RenderSession::prepare() {
   if (render.uncorrelated)
     render.seed = static_cast<std::uint64_t>(
         std::chrono::system_clock::now().time_since_epoch().count());
-  tracer_ = std::make_unique<Tracer>(*scene_, render);
+  tracer_ = std::make_unique<Tracer>(*scene_, render, octreeLoader(cmd_.raypath, scene_options));
   // Radiance's warning form; -w turns them off.
   if (cmd_.picture.warnings)
     for (const std::string& w : tracer_->warnings()) std::fprintf(stderr, "%s: warning - %s\n", program_.c_str(), w.c_str());

@@ -1,0 +1,24 @@
+#include "engine/shell/octree_loader.h"
+
+#include <utility>
+
+#include "parser/octree_file.h"
+#include "rad/error.h"
+#include "rad/raypath.h"
+
+namespace engine {
+
+OctreeLoader octreeLoader(const std::string& raypath, const parser::ParseOptions& options) {
+  return [raypath, options](const std::string& file, const parser::Place& where) {
+    const auto path = rad::findOnRaypath(file, raypath);
+    if (!path) throw rad::IoError(where.loc, where.explain("cannot find octree file \"" + file + "\""));
+    parser::OctreeReadOptions what;
+    what.tree = false;  // the renderer builds its own acceleration structure
+    parser::OctreeFile octree = parser::readOctreeFile(*path, what);
+    if (octree.frozen()) return std::move(*octree.scene);
+    // As rpict: the recorded names, read again from the current directory.
+    return parser::parseFiles(octree.scene_files, options);
+  };
+}
+
+}  // namespace engine
