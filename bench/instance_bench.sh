@@ -7,11 +7,11 @@
 # Then our tpict's rays per second on instanced geometry against the same
 # geometry flattened (COPIES copies, default 10: flattening all 1000 would
 # be 100 million triangles).
-# Usage: bench/instance_bench.sh [build-dir]   (default: build)
+# Usage: bench/instance_bench.sh [build-dir]   (default: build; TPICT= another tpict)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-$here/build}" && pwd)
-tpict=$build/engine/programs/tpict
+tpict=${TPICT:-$build/engine/programs/tpict}
 radiance=${RADIANCE_BIN:-$(dirname "$(command -v rpict 2>/dev/null || echo /nonexistent/rpict)")}
 [ -x "$radiance/oconv" ] || { echo "instance_bench: needs Radiance's oconv (RADIANCE_BIN)" >&2; exit 1; }
 copies=${COPIES:-10}
@@ -42,7 +42,7 @@ sky source dome 0 0 4 0 0 1 180
 {
   printf '%s' "$lights"
   awk 'BEGIN { for (k = 0; k < 1000; k++)
-    printf "void instance i%d 11 sheet.oct -rz %d -s %.3f -t %d %d 0\n0\n0\n", k, (k * 37) % 360, .8 + (k % 7) * .05, 1.5 * (k % 40), 1.5 * int(k / 40) }'
+    printf "void instance i%d 9 sheet.oct -rz %d -s %.3f -t %.1f %.1f 0\n0\n0\n", k, (k * 37) % 360, .8 + (k % 7) * .05, 1.5 * (k % 40), 1.5 * int(k / 40) }'
 } > thousand.rad
 # The first $copies placements, as instances and flattened.
 { printf '%s' "$lights"; head -n $((3 * copies)) <(tail -n +5 thousand.rad); } > some.rad
@@ -68,11 +68,12 @@ measure() {  # label command...
 
 echo "# thousand instances of a 100,000-triangle frozen octree"
 "$radiance/oconv" thousand.rad > thousand.oct
-measure "rpict start-up (1x1)" "$radiance/rpict" $view_all $render -x 1 -y 1 thousand.oct
+rpict="env RAYPATH=.:${RADIANCE_LIB:-$radiance/../lib} $radiance/rpict"  # rayinit.cal from Radiance's library
+measure "rpict start-up (1x1)" $rpict $view_all $render -x 1 -y 1 thousand.oct
 read -r r_start r_kb < last
 measure "tpict start-up (1x1)" "$tpict" $view_all $render -x 1 -y 1 thousand.rad
 read -r t_start t_kb < last
-measure "rpict 512x384" "$radiance/rpict" $view_all $render -x 512 -y 384 thousand.oct
+measure "rpict 512x384" $rpict $view_all $render -x 512 -y 384 thousand.oct
 read -r r_pic r_pkb < last
 measure "tpict 512x384 (-n 1)" "$tpict" $view_all $render -x 512 -y 384 -n 1 thousand.rad
 read -r t_pic t_pkb < last
