@@ -14,6 +14,7 @@
 #include "parser/error.h"
 #include "parser/gendaylit.h"
 #include "parser/genbox.h"
+#include "parser/genprism.h"
 #include "parser/gensky.h"
 #include "parser/xform.h"
 
@@ -29,13 +30,21 @@ bool isShellSpecial(char c) {
   return std::strchr(";&<>()$`*?[]{}~#=", c) != nullptr;
 }
 
+// The generators that read standard input or files (parser/gen_input.h).
+using InputGenerator = GeneratorOutput (*)(const std::vector<std::string>&, const GeneratorInput&);
+InputGenerator inputGenerator(const std::string& name) {
+  if (name == "genprism") return genprism;
+  return nullptr;
+}
+
 bool isInProcess(const std::vector<std::string>& stage) {
-  return !stage.empty() &&
-         (stage[0] == "xform" || stage[0] == "genbox" || stage[0] == "gensky" || stage[0] == "gendaylit");
+  return !stage.empty() && (stage[0] == "xform" || stage[0] == "genbox" || stage[0] == "gensky" ||
+                            stage[0] == "gendaylit" || inputGenerator(stage[0]) != nullptr);
 }
 
 // What the no_shell policy's refusals say runs instead.
-constexpr const char* kInProcessNames = "only xform, genbox, gensky and gendaylit run, in-process";
+constexpr const char* kInProcessNames =
+    "only xform, genbox, genprism, gensky and gendaylit run, in-process";
 
 // Closes a file descriptor when it goes out of scope.
 struct Fd {
@@ -238,6 +247,11 @@ std::string runCommand(const std::string& line, const CommandContext& ctx) {
       data = gensky(stage).text;
     } else if (stage[0] == "gendaylit") {
       data = gendaylit(stage).text;
+    } else if (const InputGenerator generate = inputGenerator(stage[0])) {
+      GeneratorInput in;
+      in.ctx = inner;
+      if (have_input) in.read_stdin = [&data]() -> const std::string& { return data; };
+      data = generate(stage, in).text;
     } else if (stage[0] == "xform") {
       data = xform(stage, have_input ? &data : nullptr, inner);
     } else {

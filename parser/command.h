@@ -1,8 +1,8 @@
 #pragma once
-// Inline commands ("!cmd" lines). The xform, genbox, gensky and gendaylit
-// stages of a pipeline run in-process through our own implementations (each
-// stage's output is the next one's standard input; the generators' warnings
-// are not kept); anything else runs through /bin/sh -c in the context's
+// Inline commands ("!cmd" lines). The xform, genbox, gensky, gendaylit and
+// genprism stages of a pipeline run in-process through our own
+// implementations (each stage's output is the next one's standard input; the
+// generators' warnings are not kept; files they read are relative to cwd); anything else runs through /bin/sh -c in the context's
 // directory, as Radiance's popen() does.
 #include <string>
 #include <vector>
@@ -13,7 +13,7 @@
 namespace parser {
 
 enum class CommandPolicy {
-  all,              // in-process xform/genbox/gensky/gendaylit, everything else through /bin/sh
+  all,              // in-process xform and generators, everything else through /bin/sh
   no_shell,         // only those in-process; any shell command is an error
 };
 

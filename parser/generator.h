@@ -23,6 +23,15 @@ class UsageError : public SceneError {
   using SceneError::SceneError;
 };
 
+// A failure a generator reports in the real program's own words: what() is
+// the whole of what the real one writes on standard error (its usage line,
+// "genprism: not enough vertices", "Degenerate side in prism"), without the
+// final newline; the program prints it as it is and exits 1, as they do.
+class GeneratorFailure : public SceneError {
+ public:
+  using SceneError::SceneError;
+};
+
 // C's atof and atoi, which is how these programs read their numbers: the
 // longest prefix that is a number, 0 when there is none.
 double leadingReal(const std::string& word);

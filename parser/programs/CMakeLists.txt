@@ -1,4 +1,5 @@
-# Drop-in xform, genbox, gensky and gendaylit over the parser library.
+# Drop-in xform, genbox, gensky, gendaylit and the other generators over the
+# parser library.
 add_executable(xform xform_main.cpp)
 target_link_libraries(xform PRIVATE parser)
 add_executable(genbox genbox_main.cpp)
@@ -7,3 +8,8 @@ add_executable(gensky gensky_main.cpp)
 target_link_libraries(gensky PRIVATE parser)
 add_executable(gendaylit gendaylit_main.cpp)
 target_link_libraries(gendaylit PRIVATE parser)
+# The generators that read files and functions (genprism, genrev, genworm, gensurf).
+foreach(generator genprism)
+  add_executable(${generator} ${generator}_main.cpp)
+  target_link_libraries(${generator} PRIVATE parser)
+endforeach()
