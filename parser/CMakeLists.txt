@@ -6,8 +6,9 @@ list(REMOVE_ITEM PARSER_SOURCES ${PARSER_TESTS})
 
 add_library(parser ${PARSER_SOURCES})
 target_include_directories(parser PUBLIC ${PROJECT_SOURCE_DIR})
-# Only for rad/error.h (SceneError is a rad::FormatError).
-target_link_libraries(parser PUBLIC rad)
+# rad: SceneError is a rad::FormatError; cal: the function language of
+# genrev, genworm and gensurf.
+target_link_libraries(parser PUBLIC rad cal)
 
 add_subdirectory(programs)
 

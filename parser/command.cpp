@@ -15,6 +15,9 @@
 #include "parser/gendaylit.h"
 #include "parser/genbox.h"
 #include "parser/genprism.h"
+#include "parser/genrev.h"
+#include "parser/gensurf.h"
+#include "parser/genworm.h"
 #include "parser/gensky.h"
 #include "parser/xform.h"
 
@@ -34,6 +37,9 @@ bool isShellSpecial(char c) {
 using InputGenerator = GeneratorOutput (*)(const std::vector<std::string>&, const GeneratorInput&);
 InputGenerator inputGenerator(const std::string& name) {
   if (name == "genprism") return genprism;
+  if (name == "genrev") return genrev;
+  if (name == "genworm") return genworm;
+  if (name == "gensurf") return gensurf;
   return nullptr;
 }
 
@@ -44,7 +50,7 @@ bool isInProcess(const std::vector<std::string>& stage) {
 
 // What the no_shell policy's refusals say runs instead.
 constexpr const char* kInProcessNames =
-    "only xform, genbox, genprism, gensky and gendaylit run, in-process";
+    "only xform, genbox, genprism, genrev, genworm, gensurf, gensky and gendaylit run, in-process";
 
 // Closes a file descriptor when it goes out of scope.
 struct Fd {

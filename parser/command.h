@@ -1,6 +1,6 @@
 #pragma once
-// Inline commands ("!cmd" lines). The xform, genbox, gensky, gendaylit and
-// genprism stages of a pipeline run in-process through our own
+// Inline commands ("!cmd" lines). The xform, genbox, gensky, gendaylit,
+// genprism, genrev, genworm and gensurf stages of a pipeline run in-process through our own
 // implementations (each stage's output is the next one's standard input; the
 // generators' warnings are not kept; files they read are relative to cwd); anything else runs through /bin/sh -c in the context's
 // directory, as Radiance's popen() does.

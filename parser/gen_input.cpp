@@ -11,8 +11,8 @@
 namespace parser {
 
 const std::string& standardInput(const GeneratorInput& in) {
-  static const std::string kNone;
-  return in.read_stdin ? in.read_stdin() : kNone;
+  static const std::string none;
+  return in.read_stdin ? in.read_stdin() : none;
 }
 
 bool isReadableFile(const GeneratorInput& in, const std::string& name) {
@@ -38,6 +38,17 @@ std::optional<FoundFile> findFunctionFile(const GeneratorInput& in, const std::s
   std::optional<std::string> text = readFileText(in, *path);
   if (!text) return std::nullopt;
   return FoundFile{*path, std::move(*text)};
+}
+
+void checkWork(const GeneratorInput& in, double points) {
+  if (points > static_cast<double>(in.ctx.max_output / 8))
+    throw SceneError("more points to compute than the output limit of " + std::to_string(in.ctx.max_output) +
+                     " bytes allows");
+}
+
+void checkOutput(const GeneratorInput& in, const std::string& text) {
+  if (text.size() > in.ctx.max_output)
+    throw SceneError("output exceeds " + std::to_string(in.ctx.max_output) + " bytes");
 }
 
 std::string commandHeader(const std::vector<std::string>& argv) {

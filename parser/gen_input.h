@@ -35,6 +35,14 @@ struct FoundFile {
 };
 std::optional<FoundFile> findFunctionFile(const GeneratorInput& in, const std::string& name);
 
+// Refuses (SceneError) a run that would evaluate more than ctx.max_output / 8
+// points (segments, grid points) of a generator's functions: the bound on an
+// inline command's output bounds its work too, since points may give no
+// output (holes, segments of no length). The programs have no bound.
+void checkWork(const GeneratorInput& in, double points);
+// Throws SceneError when `text` has grown beyond ctx.max_output.
+void checkOutput(const GeneratorInput& in, const std::string& text);
+
 // The "# program args..." line the generators begin with (Radiance's
 // printargs: the program's name without its directory, words quoted as
 // fputword quotes them).

@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "parser/error.h"
-#include "parser/lexer.h"
+#include "parser/gen_input.h"
 
 namespace parser {
 namespace {
@@ -125,15 +125,7 @@ std::string genbox(const std::vector<std::string>& av) {
   if (obj_output || (rounded && segments > 2))
     throw SceneError("tessellated output (-o, or -r with -i or -n > 2) is not supported");
 
-  std::string& out = box.out;
-  out += "# ";
-  const auto slash = prog.rfind('/');
-  appendWord(out, slash == std::string::npos ? prog : prog.substr(slash + 1));
-  for (std::size_t i = 1; i < av.size(); ++i) {
-    out += ' ';
-    appendWord(out, av[i]);
-  }
-  out += '\n';
+  box.out = commandHeader(av);
   const bool bevelled = box.bevel > 0.0;
   if (bevelled) {  // the six faces, shrunk by the bevel
     box.side(051, 055, 054, 050);

@@ -308,8 +308,7 @@ GeneratorOutput genprism(const std::vector<std::string>& av, const GeneratorInpu
   }
   result.text = commandHeader(av);
   prism.write(result.text);
-  if (result.text.size() > in.ctx.max_output)
-    throw SceneError("output exceeds " + std::to_string(in.ctx.max_output) + " bytes");
+  checkOutput(in, result.text);
   return result;
 }
 

@@ -356,9 +356,9 @@ TEST(BadInput, ShellCommandsCanBeRefused) {
   ParseOptions opt;
   opt.commands.policy = CommandPolicy::no_shell;
   EXPECT_EQ(errorOf("!echo hi\n", opt),
-            "scene.rad:1: !echo hi: shell commands are refused (only xform, genbox, genprism, gensky and gendaylit run, in-process)");
+            "scene.rad:1: !echo hi: shell commands are refused (only xform, genbox, genprism, genrev, genworm, gensurf, gensky and gendaylit run, in-process)");
   EXPECT_EQ(errorOf("!genbox m b 1 1 1 | sed s/m/n/\n", opt),
-            "scene.rad:1: !genbox m b 1 1 1 | sed s/m/n/: shell command 'sed' refused (only xform, genbox, genprism, gensky and gendaylit run, in-process)");
+            "scene.rad:1: !genbox m b 1 1 1 | sed s/m/n/: shell command 'sed' refused (only xform, genbox, genprism, genrev, genworm, gensurf, gensky and gendaylit run, in-process)");
   // In-process commands still run.
   EXPECT_EQ(parseText("void plastic m 0 0 5 1 1 1 0 0\n!genbox m b 1 1 1 | xform -s 2\n", "x", opt).objects().size(), 7u);
 }

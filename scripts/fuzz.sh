@@ -11,7 +11,7 @@ if ! command -v clang++ >/dev/null 2>&1; then
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCAPICT_FUZZ=ON -DCAPICT_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz spectral_picture_fuzz data_file_fuzz font_fuzz scene_parser_fuzz cal_fuzz
+cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz spectral_picture_fuzz data_file_fuzz font_fuzz scene_parser_fuzz generator_args_fuzz cal_fuzz
 corpus=build-fuzz/corpus/picture
 mkdir -p "$corpus"
 if [ -d ../shared/radiance-test/encodings ]; then
@@ -61,7 +61,23 @@ for f in tests/data/scenes/*.rad tests/data/scenes/sub/*.rad; do cp -f "$f" "$co
 printf 'void plastic p 0 0 5 1 1 1 0 0\n!genbox p b 1 1 1 -r .1 | xform -a 2 -rz 45\np alias q p\n' > "$corpus/tiny.rad"
 printf '!gensky 3 21 12:30EST +s -a 40 -o 75 -y 2024\n!gensky -ang 50 30 -B 100 -i | xform -rz 9\n' > "$corpus/gensky.rad"
 printf '!gendaylit 6 21 5.1 -W 300 80 -i 60 -a 50\n!gendaylit -ang 40 20 -L 50000 9000 -C -O 2\n' > "$corpus/gendaylit.rad"
+printf 'void plastic m 0 0 5 1 1 1 0 0\n!genprism m p 3 0 0 1 0 0 1 -r .1 | xform -rz 30\n!genworm m w t 0 0 .1 4\n!genrev m r t 1+t 3 -s\n!gensurf m s s t s*t 2 2 -s\n' > "$corpus/generators.rad"
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/parser/fuzz/scene_parser_fuzz -max_total_time="$seconds" -max_len=16384 \
+  -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
+
+# The generators' command lines (parser/fuzz/generator_args_fuzz.cpp: the
+# first byte picks the program and its counts, '0' to '3' genprism, genrev,
+# genworm, gensurf with counts of 5; then one word a line, "--", standard
+# input).
+corpus=build-fuzz/corpus/generators
+mkdir -p "$corpus"
+printf '04\n0\n0\n1\n0\n1\n1\n0\n1\n-r\n.1\n-l\n.2\n0\n1' > "$corpus/prism.txt"
+printf '0-\n-c\n--\n0 0 1 0 1 1 x' > "$corpus/prism_stdin.txt"
+printf '1sin(2*PI*t)\n2+cos(2*PI*t)\n8\n-s\n-e\nk=2' > "$corpus/rev.txt"
+printf '20\n5*sin(t)\n5*cos(t)\nbezier(.1,.4,.2,.1,t)\n3\n-e\nf(t)=1/t' > "$corpus/worm.txt"
+printf '3s\nt\n-\n2\n3\n-s\n-o\n--\n1 2 3 4 5 6 7 8 9 10 11 12' > "$corpus/surf_data.txt"
+printf '7s\nt\ns*t\n2\n3\n-s\n-i\n-e\nvalid(s,t)=s-.3' > "$corpus/surf.txt"
+ASAN_OPTIONS=detect_leaks=1 build-fuzz/parser/fuzz/generator_args_fuzz -max_total_time="$seconds" -max_len=4096 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
 
 # The function language, seeded with small function files of our own.

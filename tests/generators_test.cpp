@@ -15,6 +15,9 @@
 #include "parser/command.h"
 #include "parser/gen_input.h"
 #include "parser/genprism.h"
+#include "parser/genrev.h"
+#include "parser/gensurf.h"
+#include "parser/genworm.h"
 #include "parser/scene.h"
 #include "tests/scene_compare.h"
 
@@ -57,6 +60,9 @@ std::map<std::string, int> statuses() {
 using Generator = parser::GeneratorOutput (*)(const std::vector<std::string>&, const parser::GeneratorInput&);
 Generator generatorNamed(const std::string& name) {
   if (name == "genprism") return parser::genprism;
+  if (name == "genrev") return parser::genrev;
+  if (name == "genworm") return parser::genworm;
+  if (name == "gensurf") return parser::gensurf;
   return nullptr;
 }
 
@@ -177,6 +183,87 @@ TEST(GeneratorInline, PrismThroughXformParsesAsTheRealText) {
     for (std::size_t k = 0; k < a.reals.size(); ++k)
       EXPECT_TRUE(scene_compare::close(a.reals[k], b.reals[k], 1e-6)) << a.name << " " << k;
   }
+}
+
+}  // namespace
+
+namespace {
+
+std::string failureOf(Generator g, const std::vector<std::string>& argv, const parser::GeneratorInput& in) {
+  try {
+    (void)g(argv, in);
+  } catch (const parser::SceneError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+parser::GeneratorInput inInputs() {
+  parser::GeneratorInput in;
+  in.ctx.cwd = kData + "/inputs";
+  in.ctx.raypath = ".";
+  return in;
+}
+
+// Errors in the expressions are the cal library's, located in the command
+// line's expression (the real ones print the definition they made of it).
+TEST(GeneratorErrors, ExpressionErrorsNameTheArgument) {
+  const parser::GeneratorInput in = inInputs();
+  EXPECT_EQ(failureOf(parser::genworm, {"genworm", "m", "w", "sin(", "0", "0", ".1", "4"}, in),
+            "x(t): column 5: unexpected ';' in an expression");
+  EXPECT_EQ(failureOf(parser::genworm, {"genworm", "m", "w", "t", "foo(t)", "0", ".1", "4"}, in),
+            "y(t): column 1: undefined function 'foo'");
+  EXPECT_EQ(failureOf(parser::genrev, {"genrev", "m", "r", "t", "1", "k"}, in),
+            "nseg: column 1: undefined variable 'k'");
+  EXPECT_EQ(failureOf(parser::gensurf, {"gensurf", "m", "s", "s", "t", "0", "2", "2", "-e", "a=("}, in),
+            "-e:1:4: unexpected end of input in an expression");
+}
+
+// In-process, the context decides what may be read and how much may be
+// computed: a scene parsed without file reads gets no vertex, data or
+// function file, and a command whose points exceed the output bound stops
+// before computing them.
+TEST(GeneratorErrors, ContextBoundsReadsAndWork) {
+  parser::GeneratorInput in = inInputs();
+  in.ctx.allow_file_reads = false;
+  EXPECT_EQ(failureOf(parser::genprism, {"genprism", "m", "p", "tri.txt"}, in),
+            "cannot read \"tri.txt\": reading files is refused");
+  EXPECT_EQ(failureOf(parser::genworm, {"genworm", "m", "w", "t", "0", "0", ".1", "4", "-f", "wave.cal"}, in),
+            "cannot read \"wave.cal\": reading files is refused");
+  // Without reads a data file is not seen as one (access() fails): the
+  // name is an expression, and an undefined one.
+  EXPECT_NE(failureOf(parser::gensurf, {"gensurf", "m", "s", "s", "t", "height.dat", "2", "3"}, in).find("undefined"),
+            std::string::npos);
+  in = inInputs();
+  in.ctx.max_output = 4096;
+  EXPECT_EQ(failureOf(parser::genworm, {"genworm", "m", "w", "t", "0", "0", ".1", "300"}, in),
+            "output exceeds 4096 bytes");
+  // Holes everywhere: no output, but a million points.
+  EXPECT_EQ(failureOf(parser::gensurf,
+                      {"gensurf", "m", "s", "s", "t", "0", "1000", "1000", "-e", "valid(s,t)=-1"}, in),
+            "more points to compute than the output limit of 4096 bytes allows");
+  EXPECT_EQ(failureOf(parser::genrev, {"genrev", "m", "r", "1", "1", "1e6"}, in),
+            "more points to compute than the output limit of 4096 bytes allows");
+}
+
+// Inline commands with generators parse with no shell, and their failures
+// are located at the command's line.
+TEST(GeneratorInline, FailuresAreLocatedAtTheCommand) {
+  parser::ParseOptions opt;
+  opt.commands.policy = parser::CommandPolicy::no_shell;
+  opt.commands.cwd = kData + "/inputs";
+  try {
+    (void)parser::parseText("void plastic m 0 0 5 .5 .5 .5 0 0\n!genprism m p 2 0 0 1 0\n", "scene.rad", opt);
+    ADD_FAILURE() << "no error";
+  } catch (const parser::SceneError& e) {
+    EXPECT_STREQ(e.what(), "scene.rad:2: !genprism m p 2 0 0 1 0: genprism: not enough vertices");
+  }
+  const parser::Scene s = parser::parseText(
+      "void plastic m 0 0 5 .5 .5 .5 0 0\n!gensurf m g s t height.dat 2 3 | xform -t 0 0 1\n"
+      "!genworm m w t 0 0 .1 2\n!genrev m r t 1 2\n",
+      "scene.rad", opt);
+  // 12 polygons of the 2 x 3 grid, 3 spheres and 2 cylinders, 2 cylinders.
+  EXPECT_EQ(s.objects().size(), 1u + 12u + 5u + 2u);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@ target_link_libraries(gensky PRIVATE parser)
 add_executable(gendaylit gendaylit_main.cpp)
 target_link_libraries(gendaylit PRIVATE parser)
 # The generators that read files and functions (genprism, genrev, genworm, gensurf).
-foreach(generator genprism)
+foreach(generator genprism genrev genworm gensurf)
   add_executable(${generator} ${generator}_main.cpp)
   target_link_libraries(${generator} PRIVATE parser)
 endforeach()
