@@ -88,6 +88,18 @@ void GeneratorFunctions::addFile(const GeneratorInput& in, const std::string& na
   state_->builder.addSource({file->path, std::move(file->text), ""}, false);
 }
 
+bool GeneratorFunctions::takeOption(const std::vector<std::string>& av, std::size_t& i, const GeneratorInput& in) {
+  if (i + 1 >= av.size()) return false;
+  if (av[i] == "-e") {
+    addDefinitions(av[++i]);
+  } else if (av[i] == "-f") {
+    addFile(in, av[++i]);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 int GeneratorFunctions::defineFunction(const std::string& role, const std::string& params,
                                        const std::string& expression) {
   // A name no definition of the user's can take (a context of its own), as

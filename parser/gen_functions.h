@@ -29,6 +29,10 @@ class GeneratorFunctions {
   // there is none); call them in command-line order.
   void addDefinitions(const std::string& expression_text);
   void addFile(const GeneratorInput& in, const std::string& name);
+  // When argv[i] is -e or -f and a value follows, adds it as above, moves i
+  // to the value and returns true. (Without a value the real ones crash;
+  // the caller refuses it with its usage.)
+  bool takeOption(const std::vector<std::string>& argv, std::size_t& i, const GeneratorInput& in);
   // A function whose parameters are `params` ("t", or "s,t"), defined by
   // `expression` (a command-line argument). Returns its handle.
   int defineFunction(const std::string& role, const std::string& params, const std::string& expression);

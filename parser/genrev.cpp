@@ -34,11 +34,10 @@ GeneratorOutput genrev(const std::vector<std::string>& av, const GeneratorInput&
   GeneratorFunctions f(prog);
   bool smooth = false;
   for (std::size_t i = 6; i < av.size(); ++i) {
-    if (av[i] == "-e" && i + 1 < av.size()) {
-      f.addDefinitions(av[++i]);
-    } else if (av[i] == "-f" && i + 1 < av.size()) {
-      f.addFile(in, av[++i]);
-    } else if (av[i] == "-s") {
+    if (f.takeOption(av, i, in)) {
+      continue;
+    }
+    if (av[i] == "-s") {
       smooth = true;
     } else {
       usage(prog);

@@ -435,11 +435,10 @@ GeneratorOutput gensurf(const std::vector<std::string>& av, const GeneratorInput
   GeneratorOutput out;
   Surface surf(av, f, out);
   for (std::size_t i = 8; i < av.size(); ++i) {
-    if (av[i] == "-e" && i + 1 < av.size()) {
-      f.addDefinitions(av[++i]);
-    } else if (av[i] == "-f" && i + 1 < av.size()) {
-      f.addFile(in, av[++i]);
-    } else if (av[i] == "-s") {
+    if (f.takeOption(av, i, in)) {
+      continue;
+    }
+    if (av[i] == "-s") {
       surf.smooth = true;
     } else if (av[i] == "-o") {
       surf.obj = true;

@@ -21,13 +21,7 @@ GeneratorOutput genworm(const std::vector<std::string>& av, const GeneratorInput
   if (av.size() < 8) usage(prog);
   GeneratorFunctions f(prog);
   for (std::size_t i = 8; i < av.size(); ++i) {
-    if (av[i] == "-e" && i + 1 < av.size()) {
-      f.addDefinitions(av[++i]);
-    } else if (av[i] == "-f" && i + 1 < av.size()) {
-      f.addFile(in, av[++i]);
-    } else {
-      usage(prog);
-    }
+    if (!f.takeOption(av, i, in)) usage(prog);
   }
   const int fx = f.defineFunction("x(t)", "t", av[3]);
   const int fy = f.defineFunction("y(t)", "t", av[4]);

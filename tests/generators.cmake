@@ -6,7 +6,7 @@ target_link_libraries(generators_test PRIVATE parser GTest::gtest_main)
 target_compile_definitions(generators_test PRIVATE CAPICT_GENERATOR_DATA="${CMAKE_CURRENT_LIST_DIR}/data/generators")
 gtest_discover_tests(generators_test DISCOVERY_TIMEOUT 60)
 add_test(NAME generators_cli
-  COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/generators_cli_test.sh $<TARGET_FILE_DIR:genprism>)
+  COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/generators_cli_test.sh $<TARGET_FILE_DIR:genprism> $<TARGET_FILE:tpict>)
 # Our lib/surf.cal and lib/rev.cal against real rcalc's values for Radiance's.
 add_executable(generator_cal_test ${CMAKE_CURRENT_LIST_DIR}/generator_cal_test.cpp)
 target_link_libraries(generator_cal_test PRIVATE cal GTest::gtest_main)
