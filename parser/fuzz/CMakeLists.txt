@@ -15,3 +15,9 @@ add_executable(mesh_file_fuzz mesh_file_fuzz.cpp)
 target_link_libraries(mesh_file_fuzz PRIVATE parser)
 target_compile_options(mesh_file_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_options(mesh_file_fuzz PRIVATE -fsanitize=fuzzer)
+
+# libFuzzer target for the generators' command lines (genprism, genrev, genworm, gensurf).
+add_executable(generator_args_fuzz generator_args_fuzz.cpp)
+target_link_libraries(generator_args_fuzz PRIVATE parser)
+target_compile_options(generator_args_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(generator_args_fuzz PRIVATE -fsanitize=fuzzer)
