@@ -4,9 +4,11 @@
 #include <numeric>
 
 #include "octree/builder.h"
+#include "octree/file_cubes.h"
 #include "octree/octree_writer.h"
 #include "octree/scene_shapes.h"
 #include "parser/error.h"
+#include "parser/octree_file.h"
 #include "parser/scene.h"
 #include "rad/header.h"
 
@@ -33,11 +35,30 @@ Cube cubeAround(Box box) {
   return c;
 }
 
+// The tree of an octree file as the builder's nodes.
+Node fromFile(const parser::OctreeTree& tree, parser::OctreeTree::Node n) {
+  Node node;
+  if (parser::OctreeTree::isTree(n)) {
+    node.kids = std::make_unique<std::array<Node, 8>>();
+    for (int k = 0; k < 8; ++k) (*node.kids)[k] = fromFile(tree, tree.child(n, k));
+  } else if (parser::OctreeTree::isSet(n)) {
+    for (std::int32_t o : tree.set(n)) node.set.push_back(static_cast<std::uint32_t>(o));
+  }
+  return node;
+}
+
+// Reads a scene input into `scene`: a file, or "!cmd" a command's output.
+void readInput(parser::Scene& scene, const std::string& in, const parser::ParseOptions& parse) {
+  if (in[0] == '!')
+    scene.readText(parser::runCommand(in.substr(1), parse.commands), in, parse);
+  else
+    scene.readFile(in, parse);
+}
+
 }  // namespace
 
 OconvOutput runOconv(const OconvOptions& opt, const parser::CommandContext& commands) {
   OconvOutput out;
-  if (!opt.input_octree.empty()) throw rad::FormatError("-i (adding to an octree) is not supported yet");
   Cube cube;
   if (opt.bounds) {
     const auto& b = *opt.bounds;
@@ -45,12 +66,37 @@ OconvOutput runOconv(const OconvOptions& opt, const parser::CommandContext& comm
     cube.size = b[3] + 2 * kMargin;
   }
 
-  // Read the scene: files in order, "-" standard input, "!cmd" a command's output.
+  // Read the scene: the octree's (-i) first, then the files in order, "-"
+  // standard input, "!cmd" a command's output.
   parser::Scene scene;
   parser::ParseOptions parse;
   parse.commands = commands;
   std::vector<std::string> files;
   bool frozen = opt.frozen;
+  std::string header = "#?RADIANCE\n";
+  Node root;
+  if (!opt.input_octree.empty()) {
+    if (opt.bounds) throw rad::FormatError("only one of '-b' or '-i'");
+    parser::OctreeFile old = parser::readOctreeFile(opt.input_octree);
+    header.clear();
+    for (const std::string& line : old.header.withoutFormat().lines) header += line + "\n";
+    cube = {old.cube.origin, old.cube.size};
+    root = fromFile(old.tree, old.tree.root());
+    if (old.frozen()) {
+      scene = std::move(*old.scene);
+      if (!frozen && std::find(opt.inputs.begin(), opt.inputs.end(), "-") == opt.inputs.end())
+        out.warnings.push_back("frozen octree");
+      frozen = true;
+    } else {
+      for (const std::string& f : old.scene_files) {
+        files.push_back(f);
+        readInput(scene, f, parse);
+      }
+      if (static_cast<std::int64_t>(scene.objects().size()) != old.object_count)
+        throw rad::FormatError(rad::FileLoc{opt.input_octree}, "bad object count; octree stale?");
+    }
+  }
+  const auto first_new = static_cast<std::uint32_t>(scene.objects().size());
   for (const std::string& in : opt.inputs) {
     const std::size_t before = scene.objects().size();
     if (in == "-") {
@@ -59,10 +105,7 @@ OconvOutput runOconv(const OconvOptions& opt, const parser::CommandContext& comm
     } else {
       if (files.size() >= kMaxFiles) throw rad::FormatError("too many scene files");
       files.push_back(in);
-      if (in[0] == '!')
-        scene.readText(parser::runCommand(in.substr(1), commands), in, parse);
-      else
-        scene.readFile(in, parse);
+      readInput(scene, in, parse);
     }
     if (scene.objects().size() == before)
       out.warnings.push_back("(" + (in == "-" ? std::string("standard input") : in) + "): empty file");
@@ -75,10 +118,14 @@ OconvOutput runOconv(const OconvOptions& opt, const parser::CommandContext& comm
   ShapeContext ctx;
   ctx.where = [&](std::uint32_t i) { return scene.location(objs[i]); };
   ctx.warnings = &out.warnings;
+  const CubeLookup cubes = fileCubes(commands);
+  ctx.instance_cube = cubes.instance;
+  ctx.mesh_cube = cubes.mesh;
   SceneShapes shapes(stored, ctx);
 
+  // Only the new objects' bounds count (with -i the cube is the octree's).
   Box box;
-  for (std::uint32_t i = 0; i < stored.size(); ++i) shapes.addBounds(i, box);
+  for (std::uint32_t i = first_new; i < stored.size(); ++i) shapes.addBounds(i, box);
   if (cube.size == 0.0) {
     cube = cubeAround(box);
   } else {
@@ -89,9 +136,8 @@ OconvOutput runOconv(const OconvOptions& opt, const parser::CommandContext& comm
   const double min_size = minCubeSize(cube.size, opt.resolution);
   shapes.setMinCube(min_size);
 
-  Node root;
-  std::vector<std::uint32_t> ids(stored.size());
-  std::iota(ids.begin(), ids.end(), 0u);
+  std::vector<std::uint32_t> ids(stored.size() - first_new);
+  std::iota(ids.begin(), ids.end(), first_new);
   std::vector<std::uint32_t> dropped;
   addObjects(root, cube, ids, shapes, {static_cast<std::size_t>(std::max(opt.set_limit, 0)), min_size}, dropped);
   for (std::uint32_t o : dropped)
@@ -99,7 +145,7 @@ OconvOutput runOconv(const OconvOptions& opt, const parser::CommandContext& comm
   combine(root);
 
   std::string& bytes = out.octree;
-  bytes = "#?RADIANCE\n" + rad::formatCommandLine(opt.argv) + "\n" + rad::formatLine("Radiance_octree") + "\n\n";
+  bytes = header + rad::formatCommandLine(opt.argv) + "\n" + rad::formatLine("Radiance_octree") + "\n\n";
   OctreeContents contents;
   contents.cube = cube;
   contents.files = files;

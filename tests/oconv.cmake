@@ -1,5 +1,5 @@
-# oconv against real oconv's octrees (tests/data/oconv, byte for byte), and
-# its errors: "oconv: file:line: message", exit status 1 (2 for files that
+# oconv and getbbox against real oconv's octrees and getbbox's output
+# (tests/data/oconv, byte for byte), and their errors: "oconv: file:line: message", exit status 1 (2 for files that
 # cannot be read), nothing on standard output.
 add_test(NAME oconv
-  COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/oconv_test.sh $<TARGET_FILE:oconv> ${CMAKE_CURRENT_LIST_DIR}/data/oconv)
+  COMMAND sh ${CMAKE_CURRENT_LIST_DIR}/oconv_test.sh $<TARGET_FILE:oconv> $<TARGET_FILE:getbbox> ${CMAKE_CURRENT_LIST_DIR}/data/oconv)

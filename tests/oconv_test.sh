@@ -1,8 +1,9 @@
 #!/bin/sh
-# oconv_test.sh OCONV DATA: our oconv against real oconv's committed octrees
-# (see DATA/README.md for how they were made), then bad input.
+# oconv_test.sh OCONV GETBBOX DATA: our oconv and getbbox against real
+# oconv's committed octrees and getbbox's output (see DATA/README.md for how
+# they were made), then bad input.
 set -u
-oconv=$1 data=$2
+oconv=$1 getbbox=$2 data=$3
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 fails=0
@@ -12,11 +13,8 @@ fail() { echo "FAIL $*"; fails=$((fails + 1)); }
 same() {  # same EXPECTED ARGS...
   want=$1
   shift
-  # argv[0] is "oconv" in real oconv's header: run ours under that name.
-  (cd "$data" && exec "$oconv" -w "$@") > "$dir/out" 2> "$dir/err" || { fail "$want: status $?: $(cat "$dir/err")"; return; }
-  # Real oconv was run without -w: drop it from our header line.
-  sed '2s/^oconv -w/oconv/' "$dir/out" > "$dir/out2" 2> /dev/null
-  cmp -s "$dir/out2" "$data/$want" || fail "$want: octree differs from real oconv's"
+  (cd "$data" && RAYPATH=. "$oconv" "$@") > "$dir/out" 2> "$dir/err" || { fail "$want: status $?: $(cat "$dir/err")"; return; }
+  cmp -s "$dir/out" "$data/$want" || fail "$want: octree differs from real oconv's"
 }
 same real_plain.oct every_type.rad
 same real_f.oct -f every_type.rad
@@ -29,6 +27,20 @@ same real_random_f.oct -f random.rad
 same real_random_n4_r512.oct -n 4 -r 512 random.rad
 same real_random_large.oct random_large.rad
 same real_random_large_f_r64.oct -f -r 64 random_large.rad
+# Instances (of chair.oct, transformed) and meshes (pyramid.rtm): their
+# octree's or mesh's cube placed by the transform.
+same real_room.oct room.rad
+same real_room_f.oct -f room.rad
+same real_room_n1_r64.oct -n 1 -r 64 room.rad
+same real_meshes.oct meshes.rad
+same real_meshes_f.oct -f meshes.rad
+same real_meshes_n3_r256.oct -n 3 -r 256 meshes.rad
+# -i: objects added to an octree (its files re-read, or its frozen objects).
+same real_i_add.oct -i real_room.oct add.rad
+same real_i_frozen_add.oct -i real_room_f.oct add.rad
+same real_i_n2_add.oct -n 2 -i real_room.oct add.rad
+(cd "$data" && RAYPATH=. "$oconv" -i real_room_f.oct - < add.rad) > "$dir/out" 2> /dev/null
+cmp -s "$dir/out" "$data/real_i_stdin.oct" || fail "-i with standard input: differs from real oconv's"
 # Standard input makes a frozen octree (it cannot be read again); the tree
 # and objects are those of -f.
 (cd "$data" && "$oconv" -w - < random.rad) > "$dir/stdin.oct" 2> /dev/null
@@ -64,7 +76,41 @@ check bad_number 1 "oconv: command line error at '-n'" -n x good.rad
 check b_and_i 1 "oconv: only one of '-b' or '-i'" -b 0 0 0 1 -i x.oct good.rad
 printf 'void plastic m 0 0 5 .5 .5 .5 0 0\n!false\n' > "$dir/failing.rad"
 check failing_command 1 'oconv: failing.rad:2: !false: exited with status 1' failing.rad
+printf 'void instance i 1 nowhere.oct 0 0\n' > "$dir/instance.rad"
+check missing_octree 2 'oconv: cannot find octree file "nowhere.oct"' instance.rad
+printf 'void instance i 3 good.oct -t 1 0 0\n' > "$dir/transform.rad"
+"$oconv" -f "$dir/good.rad" > "$dir/good.oct" 2> /dev/null
+check bad_transform 1 "oconv: transform.rad:1: instance 'i': bad transform" transform.rad
+printf 'not an octree\n' > "$dir/junk.oct"
+check not_octree 1 'oconv: junk.oct: not an octree (no information header)' -i junk.oct good.rad
+head -c 100 "$data/real_room.oct" > "$dir/truncated.oct"
+check truncated 1 'oconv: truncated.oct: truncated octree (ends in the object indices)' -i truncated.oct good.rad
+printf 'void sphere big 0 0 4 0 0 0 9\n' > "$dir/big.rad"
+"$oconv" "$dir/good.rad" > "$dir/small.oct" 2> /dev/null
+check outside_i 1 'oconv: boundary does not encompass scene' -i small.oct big.rad
 "$oconv" "$dir/good.rad" > /dev/full 2> "$dir/err"
 [ $? = 2 ] || fail "full: status not 2: $(cat "$dir/err")"
+
+# getbbox: its output digit for digit, modifiers not needed.
+bbox() {  # bbox EXPECTED ARGS...
+  want=$1
+  shift
+  (cd "$data" && RAYPATH=. "$getbbox" "$@") > "$dir/out" 2> "$dir/err" || { fail "$want: status $?: $(cat "$dir/err")"; return; }
+  cmp -s "$dir/out" "$data/$want" || fail "$want: $(cat "$dir/out") (wanted $(cat "$data/$want"))"
+}
+bbox real_bbox_every_type.txt every_type.rad
+bbox real_bbox_room_h.txt -h room.rad
+bbox real_bbox_meshes_add.txt -w meshes.rad add.rad
+bbox real_bbox_geometry_only.txt geometry_only.rad
+bbox real_bbox_command.txt '!cat every_type.rad'
+(cd "$data" && "$getbbox" < /dev/null) > "$dir/out" 2>&1
+cmp -s "$dir/out" "$data/real_bbox_empty.txt" || fail "getbbox of nothing: $(cat "$dir/out")"
+(cd "$data" && RAYPATH=. "$getbbox" - < room.rad) > "$dir/out" 2>&1
+cmp -s "$dir/out" "$data/real_bbox_stdin.txt" || fail "getbbox of stdin: $(cat "$dir/out")"
+(cd "$dir" && "$getbbox" bad.rad) > "$dir/out" 2> "$dir/err"
+[ $? = 1 ] && [ ! -s "$dir/out" ] && [ "$(cat "$dir/err")" = "getbbox: bad.rad:2: sphere 's': expected 4 real arguments, got 3" ] ||
+  fail "getbbox bad input: $(cat "$dir/err")"
+(cd "$dir" && "$getbbox" nowhere.rad) > "$dir/out" 2> "$dir/err"
+[ $? = 2 ] && [ ! -s "$dir/out" ] || fail "getbbox missing file: $(cat "$dir/err")"
 [ "$fails" = 0 ] && echo "oconv: all checks passed"
 exit "$fails"

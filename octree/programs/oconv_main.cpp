@@ -56,7 +56,6 @@ int main(int argc, char** argv) {
       return rad::kExitBadInput;
     }
     if (have_bounds) opt.bounds = bounds;
-    if (have_bounds && !opt.input_octree.empty()) throw rad::FormatError("only one of '-b' or '-i'");
     opt.inputs = after_dash.empty() ? cl.operands : after_dash;
     if (opt.inputs.empty() && opt.input_octree.empty()) opt.inputs.push_back("-");
     parser::CommandContext commands;
