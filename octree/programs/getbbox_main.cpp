@@ -16,9 +16,10 @@ int main(int argc, char** argv) {
   return rad::runProgram("getbbox", [&] {
     bool no_warnings = false, no_header = false;
     rad::OptionParser parser("getbbox");
-    for (auto [name, target] : {std::pair{"-w", &no_warnings}, std::pair{"-h", &no_header}}) {
+    for (const auto& option : {std::pair{"-w", &no_warnings}, std::pair{"-h", &no_header}}) {
       rad::OptionEntry e;
-      e.name = name;
+      e.name = option.first;
+      bool* target = option.second;
       e.apply = [target](std::span<const std::string>) {
         *target = true;
         return 0;
