@@ -43,6 +43,8 @@ struct SurfaceHit {
   // own material when the mesh object's modifier is void (an object index;
   // -1: the object's modifier shades), and then the mesh's transform, the
   // coordinates patterns on that material work in (Radiance's rox).
+  // Inside an instance whose objects keep their own materials, `placement`
+  // is the octree's transform (instance_geometry.h), for the same reason.
   Vec3 perturbation = Vec3::Zero();
   Vec2 uv = Vec2::Zero();
   std::int32_t modifier = -1;
