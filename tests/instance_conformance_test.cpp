@@ -74,7 +74,12 @@ TEST(InstanceConformance, SameAsTheSceneFlattened) {
   ASSERT_EQ(tpict("instances.rad", inst), 0);
   ASSERT_EQ(tpict("instances_flat.rad", flat), 0);
   const std::string text = compare(inst, flat);
-  const bool identical = readAll(inst) == readAll(flat);
+  // The pixels (the header has the time of the run).
+  const auto pixels = [](const std::string& picture) {
+    const auto end = picture.find("\n\n");
+    return end == std::string::npos ? picture : picture.substr(end);
+  };
+  const bool identical = pixels(readAll(inst)) == pixels(readAll(flat));
   fs::remove(inst);
   fs::remove(flat);
   std::printf("instanced against flattened: %s%s", identical ? "identical; " : "", text.c_str());

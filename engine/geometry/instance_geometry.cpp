@@ -1,6 +1,7 @@
 #include "engine/geometry/instance_geometry.h"
 
 #include <cmath>
+#include <span>
 #include <string_view>
 #include <unordered_map>
 #include <utility>
@@ -67,10 +68,12 @@ std::unique_ptr<InstancedScene> InstancedScene::assemble(const parser::Scene& wo
   };
   grow();
   // Depth-first, so that an octree reached again on its own path is a cycle.
-  const auto visit = [&](const auto& self, std::int32_t first, std::int32_t end) -> void {
+  // `octree`: the index of the octree the objects are, -1 for the scene's.
+  const auto visit = [&](const auto& self, std::int32_t first, std::int32_t end, std::int32_t octree) -> void {
     for (std::int32_t i = first; i < end; ++i) {
       const parser::Object o = s.objects_.objects()[static_cast<std::size_t>(i)];  // a copy: appends move the table
       if (o.type != parser::Type::instance) continue;
+      if (octree >= 0) s.octrees_[static_cast<std::size_t>(octree)].instances.push_back(i);
       s.instance_of_[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(s.transforms_.size());
       s.transforms_.push_back(instanceTransform(s.objects_, o));
       const std::string file(o.strings[0]);
@@ -90,16 +93,16 @@ std::unique_ptr<InstancedScene> InstancedScene::assemble(const parser::Scene& wo
       const auto index = static_cast<std::int32_t>(s.octrees_.size());
       const std::int32_t begin = s.objects_.append(std::move(octree));
       const auto stop = static_cast<std::int32_t>(s.objects_.objects().size());
-      s.octrees_.push_back({file, begin, stop});
+      s.octrees_.push_back({file, begin, stop, {}});
       by_file.emplace(file, index);
       grow();
       s.octree_of_[static_cast<std::size_t>(i)] = index;
       chain.push_back(file);
-      self(self, begin, stop);
+      self(self, begin, stop, index);
       chain.pop_back();
     }
   };
-  visit(visit, 0, static_cast<std::int32_t>(world.objects().size()));
+  visit(visit, 0, static_cast<std::int32_t>(world.objects().size()), -1);
   return out;
 }
 
@@ -111,10 +114,11 @@ std::vector<Placement> flattenInstances(const InstancedScene& scene, std::size_t
     std::int32_t shading_object = -1;
     const InstanceTransform* frame = nullptr;
   };
-  const auto visit = [&](const auto& self, std::int32_t first, std::int32_t end, const Level& level) -> void {
-    for (std::int32_t i = first; i < end; ++i) {
+  // Each octree's own instances are listed: a placement does not look
+  // through the octree's (maybe many) other objects.
+  const auto visit = [&](const auto& self, std::span<const std::int32_t> instances, const Level& level) -> void {
+    for (const std::int32_t i : instances) {
       const parser::Object& o = objects[static_cast<std::size_t>(i)];
-      if (o.type != parser::Type::instance) continue;
       if (out.size() >= limit)
         fail(scene.objects(), o, "more than " + std::to_string(limit) + " instances after nesting");
       Placement p;
@@ -141,10 +145,13 @@ std::vector<Placement> flattenInstances(const InstancedScene& scene, std::size_t
       out.push_back(p);
       const InstancedOctree& oct = scene.octrees()[static_cast<std::size_t>(p.octree)];
       Level inner{&to_world, p.shading_object, frame ? &frame_copy : nullptr};
-      self(self, oct.first, oct.end, inner);
+      self(self, oct.instances, inner);
     }
   };
-  visit(visit, 0, static_cast<std::int32_t>(scene.objects().sceneObjectCount()), Level{});
+  std::vector<std::int32_t> own;
+  for (std::size_t i = 0; i < scene.objects().sceneObjectCount(); ++i)
+    if (objects[i].type == parser::Type::instance) own.push_back(static_cast<std::int32_t>(i));
+  visit(visit, own, Level{});
   return out;
 }
 

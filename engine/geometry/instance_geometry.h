@@ -56,6 +56,7 @@ InstanceTransform compose(const InstanceTransform& inner, const InstanceTransfor
 struct InstancedOctree {
   std::string file;  // as the (first) instance names it
   std::int32_t first = 0, end = 0;
+  std::vector<std::int32_t> instances;  // its own instance objects (nested instances), in order
 };
 
 // The scene's objects and every distinct octree its instances name
