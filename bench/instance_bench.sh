@@ -4,9 +4,9 @@
 # `instance`. Side by side with real rpict (from $RADIANCE_BIN or PATH):
 # peak memory (max RSS) and start-up (a 1x1 picture: reading, building and
 # one ray) of the thousand-instance scene, and the time of a picture.
-# Then our tpict's rays per second on instanced geometry against the same
-# geometry flattened (COPIES copies, default 10: flattening all 1000 would
-# be 100 million triangles).
+# Then our tpict's rays per second (one thread, 2048x1536, start-up taken
+# off) on instanced geometry against the same geometry flattened (COPIES
+# copies, default 10: flattening all 1000 would be 100 million triangles).
 # Usage: bench/instance_bench.sh [build-dir]   (default: build; TPICT= another tpict)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -82,14 +82,18 @@ printf 'ratios rpict/tpict: start-up %.2f, peak at start-up %.2f, picture time %
   "$(echo "$r_pic / $t_pic" | bc -l)" "$(echo "$r_pkb / $t_pkb" | bc -l)"
 
 echo "# tpict: $copies placements as instances against the same $copies copies flattened"
-rays() {  # label scene
-  /usr/bin/time -f "%e %M" -o time "$tpict" $view_some $render -x 512 -y 384 -n 1 -t 100000 "$2" > pic.hdr 2> err
+rays() {  # label scene: rays per second of the picture, its start-up (a 1x1 run) taken off
+  /usr/bin/time -f "%e" -o time "$tpict" $view_some $render -x 1 -y 1 -n 1 -t 100000 "$2" > pic.hdr 2> err
+  read -r start < time
+  local n0
+  n0=$(grep -o '[0-9]* rays' err | tail -1 | cut -d' ' -f1)
+  /usr/bin/time -f "%e %M" -o time "$tpict" $view_some $render -x 2048 -y 1536 -n 1 -t 100000 "$2" > pic.hdr 2> err
   read -r wall kb < time
   local n
-  n=$(grep -o '[0-9]* rays' err | tail -1 | cut -d' ' -f1)
-  printf '%-44s wall %7.2f s  peak %8.1f MB  %s rays  %.0f rays/s\n' "$1" "$wall" "$(echo "$kb / 1024" | bc -l)" \
-    "$n" "$(echo "$n / $wall" | bc -l)"
-  echo "$n $wall" > last
+  n=$(( $(grep -o '[0-9]* rays' err | tail -1 | cut -d' ' -f1) - n0 ))
+  printf '%-44s wall %7.2f s (start-up %5.2f s)  peak %8.1f MB  %s rays  %.0f rays/s\n' "$1" "$wall" "$start" \
+    "$(echo "$kb / 1024" | bc -l)" "$n" "$(echo "$n / ($wall - $start)" | bc -l)"
+  echo "$n $(echo "$wall - $start" | bc -l)" > last
 }
 rays "tpict instanced ($copies)" some.rad
 read -r ni wi < last
