@@ -88,6 +88,18 @@ TEST(InstanceConformance, SameAsTheSceneFlattened) {
   EXPECT_TRUE(identical) << text;
 }
 
+TEST(InstanceConformance, RecordedSceneFilesAreReadAgain) {
+  const fs::path plain = temp("plain"), frozen = temp("frozen");
+  ASSERT_EQ(tpict("recorded.rad", plain), 0);
+  ASSERT_EQ(tpict("recorded_frozen.rad", frozen), 0);
+  const std::string text = compare(plain, frozen);
+  fs::remove(plain);
+  fs::remove(frozen);
+  EXPECT_NEAR(conformance::field(text, "mean_ratio"), 1.0, 1e-6) << text;
+  EXPECT_GE(conformance::field(text, "within0.05"), 0.9999) << text;
+  EXPECT_GT(conformance::field(text, "mean_b"), 0.01) << text;  // the chairs are seen (nothing else is)
+}
+
 TEST(InstanceConformance, CycleIsRefused) {
   const fs::path out = temp("cycle"), err = temp("cycle_err");
   EXPECT_EQ(tpict("cycle.rad", out, err), 1);

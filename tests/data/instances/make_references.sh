@@ -33,3 +33,5 @@ printf 'void plastic p 0 0 5 .5 .5 .5 0 0\np sphere s 0 0 4 0 0 0 1\n' | oconv -
 printf 'void instance to_a 1 cycle_a.oct\n0\n0\n' | oconv -f - > cycle_b.oct
 printf 'void instance to_b 1 cycle_b.oct\n0\n0\n' | oconv -f - > cycle_a.oct.new
 mv cycle_a.oct.new cycle_a.oct
+# An octree that records its scene file instead of holding its objects.
+oconv chair.rad > chair_plain.oct
