@@ -111,6 +111,16 @@ TEST(InstanceConformance, CycleIsRefused) {
   EXPECT_NE(message.find("instance 'to_a'"), std::string::npos) << message;
 }
 
+TEST(InstanceConformance, SceneTextForAnOctreeIsRefused) {
+  const fs::path out = temp("notoct"), err = temp("notoct_err");
+  EXPECT_EQ(tpict("not_octree.rad", out, err), 1);
+  const std::string message = readAll(err);
+  EXPECT_TRUE(readAll(out).empty());
+  fs::remove(out);
+  fs::remove(err);
+  EXPECT_NE(message.find("not_octree.rad:2: instance 'text': chair.rad: not an octree"), std::string::npos) << message;
+}
+
 TEST(InstanceConformance, MissingOctreeIsRefused) {
   const fs::path out = temp("missing"), err = temp("missing_err");
   EXPECT_EQ(tpict("missing.rad", out, err), 2);  // a system error, as rpict's (and a missing scene file's)

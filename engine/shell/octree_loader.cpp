@@ -1,7 +1,9 @@
 #include "engine/shell/octree_loader.h"
 
+#include <optional>
 #include <utility>
 
+#include "parser/error.h"
 #include "parser/octree_file.h"
 #include "rad/error.h"
 #include "rad/raypath.h"
@@ -14,7 +16,14 @@ OctreeLoader octreeLoader(const std::string& raypath, const parser::ParseOptions
     if (!path) throw rad::IoError(where.loc, where.explain("cannot find octree file \"" + file + "\""));
     parser::OctreeReadOptions what;
     what.tree = false;  // the renderer builds its own acceleration structure
-    parser::OctreeFile octree = parser::readOctreeFile(*path, what);
+    std::optional<parser::OctreeFile> read;
+    try {
+      read = parser::readOctreeFile(*path, what);
+    } catch (const rad::FormatError& e) {
+      // A bad octree is named with the instance that wants it.
+      throw parser::SceneError(where, e.what());
+    }
+    parser::OctreeFile& octree = *read;
     if (octree.frozen()) return std::move(*octree.scene);
     // As rpict: the recorded names, read again from the current directory.
     return parser::parseFiles(octree.scene_files, options);
