@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "octree/instance_transform.h"
 #include "octree/vector_ops.h"
@@ -36,6 +40,8 @@ SceneShapes::~SceneShapes() = default;
 SceneShapes::SceneShapes(std::span<const StoredObject> objects, const ShapeContext& ctx)
     : objects_(objects.begin(), objects.end()), refs_(objects.size()) {
   std::vector<std::string> notes;
+  std::vector<std::uint32_t> face_objects;
+  std::vector<std::pair<std::uint32_t, std::vector<std::string>>> other_notes;
   const auto warn = [&](std::uint32_t i) {
     if (ctx.warnings)
       for (const std::string& n : notes)
@@ -51,8 +57,9 @@ SceneShapes::SceneShapes(std::span<const StoredObject> objects, const ShapeConte
     Ref& ref = refs_[i];
     switch (o.type) {
       case Type::polygon:
-        ref = {Kind::kFace, static_cast<std::uint32_t>(faces_.size())};
-        faces_.push_back(makeFace(o.reals, notes));
+        // Prepared below, in parallel (most objects of a large scene are).
+        ref = {Kind::kFace, static_cast<std::uint32_t>(face_objects.size())};
+        face_objects.push_back(i);
         break;
       case Type::sphere:
       case Type::bubble: {
@@ -115,6 +122,26 @@ SceneShapes::SceneShapes(std::span<const StoredObject> objects, const ShapeConte
       }
       default:
         break;
+    }
+    if (!notes.empty()) other_notes.emplace_back(i, std::move(notes));
+    notes.clear();
+  }
+  faces_.resize(face_objects.size());
+  std::vector<std::vector<std::string>> face_notes(face_objects.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, face_objects.size(), 4096), [&](const auto& range) {
+    for (std::size_t f = range.begin(); f != range.end(); ++f)
+      faces_[f] = makeFace(objects_[face_objects[f]].reals, face_notes[f]);
+  });
+  // The warnings in object order, as oconv gives them.
+  auto other = other_notes.begin();
+  for (std::uint32_t i = 0; i < objects_.size(); ++i) {
+    if (refs_[i].kind == Kind::kFace) {
+      notes = std::move(face_notes[refs_[i].index]);
+    } else if (other != other_notes.end() && other->first == i) {
+      notes = std::move(other->second);
+      ++other;
+    } else {
+      continue;
     }
     if (!notes.empty()) warn(i);
   }
