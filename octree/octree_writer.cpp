@@ -1,7 +1,8 @@
 #include "octree/octree_writer.h"
 
-#include <cmath>
 #include <cstdio>
+
+#include "parser/octree_file.h"
 
 namespace octree {
 
@@ -11,18 +12,7 @@ void putInt(std::string& out, std::int64_t value, int size) {
 }
 
 void putReal(std::string& out, double value) {
-  if (!std::isfinite(value)) value = value < 0 ? -1e300 : 1e300;  // an overflow, as putflt's
-  int e = 0;
-  auto m = static_cast<std::int64_t>(std::frexp(value, &e) * 0x7fffffff);
-  if (e > 127) {
-    m = m > 0 ? 0x7fffffff : -0x7fffffff;
-    e = 127;
-  } else if (e < -128) {
-    m = 0;
-    e = 0;
-  }
-  putInt(out, m, 4);
-  putInt(out, e, 1);
+  for (std::uint8_t b : parser::encodePortableReal(value)) out.push_back(static_cast<char>(b));
 }
 
 void putString(std::string& out, std::string_view s) {
