@@ -15,13 +15,14 @@ struct Tracer::Impl {
     return static_cast<const SceneGeometry*>(context)->intersect(ray);
   }
 
-  Impl(const parser::Scene& scene, const RenderOptions& options)
+  Impl(const parser::Scene& scene, const RenderOptions& options, const std::optional<SceneCube>& cube)
       : geometry(SceneGeometry::build(scene)),
-        engine(scene, options, Intersector{&geometry, &Impl::intersect}, geometry.size(), geometry.boundsMin()) {}
+        engine(scene, options, Intersector{&geometry, &Impl::intersect}, cube ? cube->size : geometry.size(),
+               cube ? cube->origin : geometry.boundsMin()) {}
 };
 
-Tracer::Tracer(const parser::Scene& scene, const RenderOptions& options)
-    : impl_(std::make_unique<Impl>(scene, options)) {}
+Tracer::Tracer(const parser::Scene& scene, const RenderOptions& options, const std::optional<SceneCube>& cube)
+    : impl_(std::make_unique<Impl>(scene, options, cube)) {}
 Tracer::Tracer(Tracer&&) noexcept = default;
 Tracer::~Tracer() = default;
 

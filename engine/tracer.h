@@ -100,13 +100,23 @@ class ComponentTracer {
   virtual Components traceComponents(const Ray& ray, Sampler& sampler) const = 0;
 };
 
+// The cube that bounds the scene for the ray calculation, as rpict keeps
+// the octree's: -ar's radii, the irradiance cache's cube and the ambient
+// distance limit come from it.
+struct SceneCube {
+  Vec3 origin = Vec3::Zero();  // lower corner
+  double size = 0.0;           // side
+};
+
 class Tracer final : public ComponentTracer {
  public:
   // Builds the geometry, materials and light sources of `scene`. Throws
   // parser::SceneError for objects the engine cannot render, naming the first
   // use ("type 'brightfunc' not supported yet: first used at scene.rad:12").
-  // `scene` must outlive the Tracer.
-  Tracer(const parser::Scene& scene, const RenderOptions& options);
+  // `scene` must outlive the Tracer. `cube`: the octree's when the scene
+  // came from one; without it, the surfaces' bounds (lower corner, largest
+  // extent) stand for it.
+  Tracer(const parser::Scene& scene, const RenderOptions& options, const std::optional<SceneCube>& cube = std::nullopt);
   Tracer(Tracer&&) noexcept;
   ~Tracer();
 
@@ -134,7 +144,7 @@ class Tracer final : public ComponentTracer {
   };
   AmbientStats ambientStats() const;
 
-  // Bounds of the scene, for -ar and for epsilons.
+  // The scene cube's side (SceneCube), for -ar.
   double sceneSize() const;
 
   // What building the scene found questionable but rendered as Radiance does

@@ -273,4 +273,15 @@ std::string runCommandAt(const Place& where, const std::string& line, const Comm
   }
 }
 
+std::string runArgumentCommand(const std::string& argument, const CommandContext& ctx) {
+  const std::string line = argument.substr(argument.starts_with('!') ? 1 : 0);
+  try {
+    return runCommand(line, ctx);
+  } catch (const SceneError& e) {
+    throw SceneError("!" + line + ": " + e.what());
+  } catch (const rad::IoError& e) {
+    throw rad::IoError("!" + line + ": " + e.what());
+  }
+}
+
 }  // namespace parser

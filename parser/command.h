@@ -44,6 +44,11 @@ std::string runCommand(const std::string& line, const CommandContext& ctx);
 // there, as "file:line: !line: reason".
 std::string runCommandAt(const Place& where, const std::string& line, const CommandContext& ctx);
 
+// runCommand for a program argument that starts with '!' (oconv's and the
+// renderers' scene arguments; `argument` with its '!'): errors read
+// "!line: reason", as the argument was written.
+std::string runArgumentCommand(const std::string& argument, const CommandContext& ctx);
+
 // Joins a directory and a relative path ("" directory = as is).
 std::string joinPath(const std::string& dir, const std::string& path);
 

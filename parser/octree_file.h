@@ -102,7 +102,7 @@ struct OctreeFile {
   OctreeTree tree;                       // empty unless options.tree
   // A frozen octree's objects (options.objects), numbered as in the file,
   // placed as "file: object N"; modifiers resolved as the text reader
-  // resolves them.
+  // resolves them. Its meshes are not loaded yet (Scene::loadMeshes).
   std::optional<Scene> scene;
 
   bool frozen() const { return scene_files.empty(); }

@@ -346,6 +346,13 @@ void Scene::readText(std::string text, const std::string& where, const ParseOpti
 }
 
 void Scene::readFile(const std::string& path, const ParseOptions& options) {
+  if (path.starts_with('!')) {
+    std::string output = runArgumentCommand(path, options.commands);
+    ParseOptions inner = options;  // what the output runs nests one deeper
+    ++inner.commands.depth;
+    readText(std::move(output), path, inner);
+    return;
+  }
   SceneBuilder builder(*this, options);
   if (path == "-") {
     Input in = Input::standardInput();

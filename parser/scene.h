@@ -66,7 +66,9 @@ class Scene {
 
   // Reads scene text (named `where` in messages, e.g. "scene.rad").
   void readText(std::string text, const std::string& where, const ParseOptions& options);
-  // Reads a file; "-" is standard input.
+  // Reads a file; "-" is standard input; an argument starting with '!' is a
+  // command whose output is read (as oconv takes its arguments), placed as
+  // "!command:line".
   void readFile(const std::string& path, const ParseOptions& options);
 
   // For binary scene data whose objects name their modifier by index (a
@@ -114,7 +116,7 @@ class Scene {
   std::unique_ptr<Storage> storage_;
 };
 
-// Parses the files in order ("-" = standard input).
+// Parses the files in order ("-" = standard input, "!command" its output).
 Scene parseFiles(const std::vector<std::string>& paths, const ParseOptions& options = {});
 Scene parseText(std::string text, const std::string& where = "input", const ParseOptions& options = {});
 

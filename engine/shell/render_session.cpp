@@ -6,9 +6,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "engine/shell/picture_output.h"
 #include "engine/shell/progress.h"
+#include "parser/scene_arguments.h"
 #include "rad/error.h"
 #include "rad/program.h"
 #include "rad/raypath.h"
@@ -53,13 +55,18 @@ void RenderSession::prepare() {
 
   parser::ParseOptions scene_options;
   scene_options.commands.raypath = cmd_.raypath;
-  scene_ = std::make_unique<parser::Scene>(parser::parseFiles(cmd_.scene_files, scene_options));
+  // .rad files, '!' commands, or one octree (its cube and header kept, as rpict's).
+  parser::SceneInput input = parser::readSceneArguments(cmd_.scene_files, scene_options);
+  scene_ = std::make_unique<parser::Scene>(std::move(input.scene));
+  octree_header_ = std::move(input.octree_header);
+  std::optional<SceneCube> cube;
+  if (input.cube) cube = SceneCube{Vec3(input.cube->origin[0], input.cube->origin[1], input.cube->origin[2]), input.cube->size};
   RenderOptions render = cmd_.render;
   render.function_path = rad::withToolchainLibrary(cmd_.raypath);
   if (render.uncorrelated)
     render.seed = static_cast<std::uint64_t>(
         std::chrono::system_clock::now().time_since_epoch().count());
-  tracer_ = std::make_unique<Tracer>(*scene_, render);
+  tracer_ = std::make_unique<Tracer>(*scene_, render, cube);
   // Radiance's warning form; -w turns them off.
   if (cmd_.picture.warnings)
     for (const std::string& w : tracer_->warnings()) std::fprintf(stderr, "%s: warning - %s\n", program_.c_str(), w.c_str());
@@ -70,7 +77,14 @@ void RenderSession::prepare() {
 }
 
 rad::Header RenderSession::outputHeader() const {
-  return rendererHeader(cmd_.header_words, cmd_.view, pixel_aspect_, cmd_.picture.output_xyz);
+  rad::Header h = rendererHeader(cmd_.header_words, cmd_.view, pixel_aspect_, cmd_.picture.output_xyz);
+  if (octree_header_.empty()) return h;
+  // rpict copies the octree's header (its "#?RADIANCE" line first) before
+  // its own lines.
+  std::vector<std::string> lines = octree_header_;
+  lines.insert(lines.end(), h.lines.begin() + 1, h.lines.end());
+  h.lines = std::move(lines);
+  return h;
 }
 
 void RenderSession::writePicture(const RowProducer& produce) {

@@ -51,6 +51,7 @@ class RenderSession {
   std::string program_;
   RenderCommand cmd_;
   std::unique_ptr<parser::Scene> scene_;
+  std::vector<std::string> octree_header_;  // an octree's header lines, when the scene is one
   std::unique_ptr<Tracer> tracer_;
   ImageSetup setup_;
   double pixel_aspect_ = 1.0;

@@ -1,0 +1,115 @@
+#include "parser/scene_arguments.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include "parser/command.h"
+#include "parser/error.h"
+#include "rad/byte_io.h"
+
+namespace parser {
+
+namespace {
+
+// Enough of a file to see an octree's header (oconv -i lets it grow).
+constexpr std::size_t kSniffBytes = std::size_t{1} << 16;
+
+std::string fileStart(const std::string& path, std::size_t bytes) {
+  rad::ByteInput in = rad::ByteInput::open(path);
+  std::string head(bytes, '\0');
+  head.resize(in.read(head.data(), head.size()));
+  return head;
+}
+
+// Re-reads the files an octree records, with every error naming the octree.
+// (Meshes' modifiers are not yet loaded: the octree does not count them.)
+Scene readRecordedFiles(const OctreeFile& oct, const std::string& name, const ParseOptions& options) {
+  try {
+    Scene scene;
+    for (const std::string& f : oct.scene_files) scene.readFile(f, options);
+    return scene;
+  } catch (const SceneError& e) {
+    throw SceneError(rad::FileLoc{name}, std::string("in its recorded scene files: ") + e.what());
+  } catch (const rad::IoError& e) {
+    throw rad::IoError(rad::FileLoc{name}, std::string("recorded scene file ") + e.what());
+  }
+}
+
+// rpict's checks that the recorded files still are what the octree was made
+// of: the same number of objects, and no modifier where the tree has a surface.
+void checkStale(const OctreeFile& oct, const Scene& scene, const std::string& name) {
+  if (static_cast<std::int64_t>(scene.objects().size()) != oct.object_count)
+    throw SceneError(rad::FileLoc{name}, "bad object count (" + std::to_string(oct.object_count) +
+                                             " in the octree, " + std::to_string(scene.objects().size()) +
+                                             " in its scene files); octree stale?");
+  for (std::size_t s = 0; s < oct.tree.setCount(); ++s)
+    for (const std::int32_t i : oct.tree.set(static_cast<OctreeTree::Node>(-static_cast<std::int64_t>(s) - 2))) {
+      const Object& o = scene.objects()[static_cast<std::size_t>(i)];
+      if (isModifier(o.type))
+        throw SceneError(rad::FileLoc{name}, "modifier in tree (" + std::string(typeName(o.type)) + " '" +
+                                                 std::string(o.name) + "' at " + scene.location(o) +
+                                                 "); octree stale?");
+    }
+}
+
+SceneInput fromOctree(OctreeFile oct, const std::string& name, const ParseOptions& options) {
+  SceneInput in;
+  in.cube = oct.cube;
+  in.octree_header = oct.header.withoutFormat().lines;
+  in.scene = oct.frozen() ? std::move(*oct.scene) : readRecordedFiles(oct, name, options);
+  checkStale(oct, in.scene, name);
+  in.scene.loadMeshes(options);
+  return in;
+}
+
+[[noreturn]] void refuseMixing(const std::string& octree, std::size_t count) {
+  throw rad::FormatError(rad::FileLoc{octree}, "an octree must be the only scene argument (as rpict takes one), got " +
+                                                   std::to_string(count) + " arguments");
+}
+
+}  // namespace
+
+SceneInput readSceneArguments(const std::vector<std::string>& arguments, const ParseOptions& options) {
+  SceneInput in;
+  ParseOptions inner = options;  // what a command's output runs nests one deeper
+  ++inner.commands.depth;
+  for (const std::string& arg : arguments) {
+    if (arg.starts_with('!')) {
+      // Its output is scene text or, as rpict's "!oconv ..." argument, an octree.
+      std::string output = runArgumentCommand(arg, options.commands);
+      if (looksLikeOctree(output)) {
+        if (arguments.size() > 1) refuseMixing(arg, arguments.size());
+        return fromOctree(readOctree(output, arg), arg, options);
+      }
+      in.scene.readText(std::move(output), arg, inner);
+      continue;
+    }
+    if (arg == "-") {
+      in.scene.readFile(arg, options);
+      continue;
+    }
+    const std::string path = joinPath(options.commands.cwd, arg);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+      // A pipe or device can be read once only: look at all of it in memory.
+      const std::vector<std::uint8_t> bytes = rad::ByteInput::open(path).readRest();
+      std::string all(bytes.begin(), bytes.end());
+      if (looksLikeOctree(all)) {
+        if (arguments.size() > 1) refuseMixing(arg, arguments.size());
+        return fromOctree(readOctree(all, arg), arg, options);
+      }
+      in.scene.readText(std::move(all), arg, options);
+      continue;
+    }
+    if (looksLikeOctree(fileStart(path, kSniffBytes))) {
+      if (arguments.size() > 1) refuseMixing(arg, arguments.size());
+      return fromOctree(readOctreeFile(path), arg, options);
+    }
+    in.scene.readFile(arg, options);
+  }
+  in.scene.loadMeshes(options);
+  return in;
+}
+
+}  // namespace parser
