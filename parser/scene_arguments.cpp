@@ -15,11 +15,21 @@ namespace {
 // Enough of a file to see an octree's header (oconv -i lets it grow).
 constexpr std::size_t kSniffBytes = std::size_t{1} << 16;
 
-std::string fileStart(const std::string& path, std::size_t bytes) {
-  rad::ByteInput in = rad::ByteInput::open(path);
-  std::string head(bytes, '\0');
-  head.resize(in.read(head.data(), head.size()));
-  return head;
+// The first `bytes` of a file (all of it when `bytes` is 0), or nothing when
+// it cannot be read: then reading it as scene text says why, as for any file.
+std::optional<std::string> fileStart(const std::string& path, std::size_t bytes) {
+  try {
+    rad::ByteInput in = rad::ByteInput::open(path);
+    if (bytes == 0) {
+      const std::vector<std::uint8_t> all = in.readRest();
+      return std::string(all.begin(), all.end());
+    }
+    std::string head(bytes, '\0');
+    head.resize(in.read(head.data(), head.size()));
+    return head;
+  } catch (const rad::IoError&) {
+    return std::nullopt;
+  }
 }
 
 // Re-reads the files an octree records, with every error naming the octree.
@@ -91,18 +101,20 @@ SceneInput readSceneArguments(const std::vector<std::string>& arguments, const P
     }
     const std::string path = joinPath(options.commands.cwd, arg);
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
+    const auto status = std::filesystem::status(path, ec);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
       // A pipe or device can be read once only: look at all of it in memory.
-      const std::vector<std::uint8_t> bytes = rad::ByteInput::open(path).readRest();
-      std::string all(bytes.begin(), bytes.end());
-      if (looksLikeOctree(all)) {
-        if (arguments.size() > 1) refuseMixing(arg, arguments.size());
-        return fromOctree(readOctree(all, arg), arg, options);
+      if (std::optional<std::string> all = fileStart(path, 0)) {
+        if (looksLikeOctree(*all)) {
+          if (arguments.size() > 1) refuseMixing(arg, arguments.size());
+          return fromOctree(readOctree(*all, arg), arg, options);
+        }
+        in.scene.readText(std::move(*all), arg, options);
+        continue;
       }
-      in.scene.readText(std::move(all), arg, options);
-      continue;
     }
-    if (looksLikeOctree(fileStart(path, kSniffBytes))) {
+    const std::optional<std::string> head = fileStart(path, kSniffBytes);
+    if (head && looksLikeOctree(*head)) {
       if (arguments.size() > 1) refuseMixing(arg, arguments.size());
       return fromOctree(readOctreeFile(path), arg, options);
     }
