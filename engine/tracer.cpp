@@ -3,11 +3,25 @@
 #include "engine/tracer.h"
 
 #include "engine/geometry/geometry.h"
+#include "engine/geometry/instance_geometry.h"
 #include "engine/shading/shade.h"
 
 namespace engine {
 
+namespace {
+
+bool hasInstances(const parser::Scene& scene) {
+  for (const parser::Object& o : scene.objects())
+    if (o.type == parser::Type::instance) return true;
+  return false;
+}
+
+}  // namespace
+
 struct Tracer::Impl {
+  // With instances, the scene's objects and its octrees' in one table, which
+  // the shading uses in place of `scene`.
+  std::unique_ptr<InstancedScene> instanced;
   SceneGeometry geometry;
   RayEngine engine;
 
@@ -15,14 +29,17 @@ struct Tracer::Impl {
     return static_cast<const SceneGeometry*>(context)->intersect(ray);
   }
 
-  Impl(const parser::Scene& scene, const RenderOptions& options, const std::optional<SceneCube>& cube)
-      : geometry(SceneGeometry::build(scene)),
-        engine(scene, options, Intersector{&geometry, &Impl::intersect}, cube ? cube->size : geometry.size(),
-               cube ? cube->origin : geometry.boundsMin()) {}
+  Impl(const parser::Scene& scene, const RenderOptions& options, const OctreeLoader& octrees,
+       const std::optional<SceneCube>& cube)
+      : instanced(octrees && hasInstances(scene) ? InstancedScene::assemble(scene, octrees) : nullptr),
+        geometry(instanced ? SceneGeometry::build(*instanced) : SceneGeometry::build(scene)),
+        engine(instanced ? instanced->objects() : scene, options, Intersector{&geometry, &Impl::intersect},
+               cube ? cube->size : geometry.size(), cube ? cube->origin : geometry.boundsMin()) {}
 };
 
-Tracer::Tracer(const parser::Scene& scene, const RenderOptions& options, const std::optional<SceneCube>& cube)
-    : impl_(std::make_unique<Impl>(scene, options, cube)) {}
+Tracer::Tracer(const parser::Scene& scene, const RenderOptions& options, const OctreeLoader& octrees,
+               const std::optional<SceneCube>& cube)
+    : impl_(std::make_unique<Impl>(scene, options, octrees, cube)) {}
 Tracer::Tracer(Tracer&&) noexcept = default;
 Tracer::~Tracer() = default;
 

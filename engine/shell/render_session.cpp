@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "engine/shell/octree_loader.h"
 #include "engine/shell/picture_output.h"
 #include "engine/shell/progress.h"
 #include "parser/scene_arguments.h"
@@ -66,7 +67,7 @@ void RenderSession::prepare() {
   if (render.uncorrelated)
     render.seed = static_cast<std::uint64_t>(
         std::chrono::system_clock::now().time_since_epoch().count());
-  tracer_ = std::make_unique<Tracer>(*scene_, render, cube);
+  tracer_ = std::make_unique<Tracer>(*scene_, render, octreeLoader(cmd_.raypath, scene_options), cube);
   // Radiance's warning form; -w turns them off.
   if (cmd_.picture.warnings)
     for (const std::string& w : tracer_->warnings()) std::fprintf(stderr, "%s: warning - %s\n", program_.c_str(), w.c_str());
