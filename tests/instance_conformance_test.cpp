@@ -88,6 +88,18 @@ TEST(InstanceConformance, SameAsTheSceneFlattened) {
   EXPECT_TRUE(identical) << text;
 }
 
+TEST(InstanceConformance, RecordedSceneFilesAreReadAgain) {
+  const fs::path plain = temp("plain"), frozen = temp("frozen");
+  ASSERT_EQ(tpict("recorded.rad", plain), 0);
+  ASSERT_EQ(tpict("recorded_frozen.rad", frozen), 0);
+  const std::string text = compare(plain, frozen);
+  fs::remove(plain);
+  fs::remove(frozen);
+  EXPECT_NEAR(conformance::field(text, "mean_ratio"), 1.0, 1e-6) << text;
+  EXPECT_GE(conformance::field(text, "within0.05"), 0.9999) << text;
+  EXPECT_GT(conformance::field(text, "mean_b"), 0.01) << text;  // the chairs are seen (nothing else is)
+}
+
 TEST(InstanceConformance, CycleIsRefused) {
   const fs::path out = temp("cycle"), err = temp("cycle_err");
   EXPECT_EQ(tpict("cycle.rad", out, err), 1);
@@ -97,6 +109,16 @@ TEST(InstanceConformance, CycleIsRefused) {
   fs::remove(err);
   EXPECT_NE(message.find("instance cycle: cycle_a.oct -> cycle_b.oct -> cycle_a.oct"), std::string::npos) << message;
   EXPECT_NE(message.find("instance 'to_a'"), std::string::npos) << message;
+}
+
+TEST(InstanceConformance, SceneTextForAnOctreeIsRefused) {
+  const fs::path out = temp("notoct"), err = temp("notoct_err");
+  EXPECT_EQ(tpict("not_octree.rad", out, err), 1);
+  const std::string message = readAll(err);
+  EXPECT_TRUE(readAll(out).empty());
+  fs::remove(out);
+  fs::remove(err);
+  EXPECT_NE(message.find("not_octree.rad:2: instance 'text': chair.rad: not an octree"), std::string::npos) << message;
 }
 
 TEST(InstanceConformance, MissingOctreeIsRefused) {
