@@ -202,16 +202,7 @@ class SceneBuilder {
     } else {
       if (raw.modifier == "inherit") reader.failObject("'inherit' is only allowed as the modifier of an alias");
       o.modifier = lookup(reader, raw.modifier, "modifier");
-      if (raw.string_count > 0) {
-        auto s = store.strings.allocate(raw.string_count);
-        for (std::size_t i = 0; i < raw.string_count; ++i) s[i] = store.save(raw.strings[i]);
-        o.strings = s;
-      }
-      if (!raw.reals.empty()) {
-        auto r = store.reals.allocate(raw.reals.size());
-        std::memcpy(r.data(), raw.reals.data(), raw.reals.size() * sizeof(double));
-        o.reals = r;
-      }
+      storeArguments(o, std::span<const std::string>(raw.strings.data(), raw.string_count), raw.reals);
       o.material = plainMaterial(o);
     }
     push(o, raw.name);
@@ -259,22 +250,29 @@ class SceneBuilder {
         fail("expected " + info.strings.describe() + " string arguments, got " + std::to_string(in.strings.size()));
       if (!info.reals.allows(in.reals.size()))
         fail("expected " + info.reals.describe() + " real arguments, got " + std::to_string(in.reals.size()));
-      if (!in.strings.empty()) {
-        auto s = store.strings.allocate(in.strings.size());
-        for (std::size_t i = 0; i < in.strings.size(); ++i) s[i] = store.save(in.strings[i]);
-        o.strings = s;
-      }
-      if (!in.reals.empty()) {
-        auto r = store.reals.allocate(in.reals.size());
-        std::memcpy(r.data(), in.reals.data(), in.reals.size() * sizeof(double));
-        o.reals = r;
-      }
+      storeArguments(o, in.strings, in.reals);
       o.material = plainMaterial(o);
     }
     push(o, in.name);
   }
 
  private:
+  // Copies an object's arguments into the scene's storage.
+  template <class Text>
+  void storeArguments(Object& o, std::span<const Text> strings, std::span<const double> reals) {
+    Scene::Storage& store = *scene_.storage_;
+    if (!strings.empty()) {
+      auto s = store.strings.allocate(strings.size());
+      for (std::size_t i = 0; i < strings.size(); ++i) s[i] = store.save(strings[i]);
+      o.strings = s;
+    }
+    if (!reals.empty()) {
+      auto r = store.reals.allocate(reals.size());
+      std::memcpy(r.data(), reals.data(), reals.size() * sizeof(double));
+      o.reals = r;
+    }
+  }
+
   std::int32_t skipPassThrough(std::int32_t target) const {
     while (at(target).type == Type::alias && at(target).strings.empty() && at(target).modifier != kVoid)
       target = at(target).modifier;
