@@ -29,15 +29,17 @@ struct Tracer::Impl {
     return static_cast<const SceneGeometry*>(context)->intersect(ray);
   }
 
-  Impl(const parser::Scene& scene, const RenderOptions& options, const OctreeLoader& octrees)
+  Impl(const parser::Scene& scene, const RenderOptions& options, const OctreeLoader& octrees,
+       const std::optional<SceneCube>& cube)
       : instanced(octrees && hasInstances(scene) ? InstancedScene::assemble(scene, octrees) : nullptr),
         geometry(instanced ? SceneGeometry::build(*instanced) : SceneGeometry::build(scene)),
         engine(instanced ? instanced->objects() : scene, options, Intersector{&geometry, &Impl::intersect},
-               geometry.size(), geometry.boundsMin()) {}
+               cube ? cube->size : geometry.size(), cube ? cube->origin : geometry.boundsMin()) {}
 };
 
-Tracer::Tracer(const parser::Scene& scene, const RenderOptions& options, const OctreeLoader& octrees)
-    : impl_(std::make_unique<Impl>(scene, options, octrees)) {}
+Tracer::Tracer(const parser::Scene& scene, const RenderOptions& options, const OctreeLoader& octrees,
+               const std::optional<SceneCube>& cube)
+    : impl_(std::make_unique<Impl>(scene, options, octrees, cube)) {}
 Tracer::Tracer(Tracer&&) noexcept = default;
 Tracer::~Tracer() = default;
 
