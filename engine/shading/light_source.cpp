@@ -464,7 +464,7 @@ double ObjectShape::maxDisk(Vec3& center_out) const {
   }
 }
 
-LightSources buildLightSources(const parser::Scene& scene, const std::vector<MaterialParams>& materials,
+LightSources buildLightSources(const parser::Scene& scene, const MaterialTable& materials,
                                const RenderOptions& options) {
   LightSources out;
   const auto& objects = scene.objects();
@@ -513,7 +513,7 @@ LightSources buildLightSources(const parser::Scene& scene, const std::vector<Mat
 }
 
 int sampleSource(const LightSources& all, int index, const Vec3& point, double ray_weight,
-                 const RenderOptions& options, const std::vector<MaterialParams>& materials, Sampler& sampler,
+                 const RenderOptions& options, const MaterialTable& materials, Sampler& sampler,
                  SourceSample* out) {
   const LightSource& s = all.sources[static_cast<std::size_t>(index)];
   if (s.flags & kSrcSkip) return 0;

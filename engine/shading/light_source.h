@@ -76,7 +76,7 @@ struct LightSources {
 // Finds every source of `scene` (materials decoded in `materials`) and, with
 // options.virtual_relays > 0, their images in planar mirrors. Throws
 // parser::SceneError for emitters on surfaces that cannot be light sources.
-LightSources buildLightSources(const parser::Scene& scene, const std::vector<MaterialParams>& materials,
+LightSources buildLightSources(const parser::Scene& scene, const MaterialTable& materials,
                                const RenderOptions& options);
 
 // One sample of a source as seen from a point.
@@ -93,7 +93,7 @@ inline constexpr int kMaxSourceParts = 64;
 // `ray_weight` (-ds partitioning, -dj jitter, proximity and spot limits),
 // written to `out` (at most kMaxSourceParts); returns how many.
 int sampleSource(const LightSources& all, int index, const Vec3& point_world, double ray_weight,
-                 const RenderOptions& options, const std::vector<MaterialParams>& materials, Sampler& sampler,
+                 const RenderOptions& options, const MaterialTable& materials, Sampler& sampler,
                  SourceSample* out);
 
 }  // namespace engine

@@ -180,13 +180,20 @@ MaterialParams decode(const parser::Scene& scene, const parser::Object& o, Funct
 
 }  // namespace
 
-std::vector<MaterialParams> buildMaterials(const parser::Scene& scene, FunctionCompiler& functions) {
+const MaterialParams MaterialTable::kNone{};
+
+MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& functions) {
   if (auto message = scene.firstUnsupported(kSupported)) throw parser::SceneError(*message);
   const auto& objects = scene.objects();
-  std::vector<MaterialParams> table(objects.size());
+  MaterialTable table;
+  table.slot_.assign(objects.size(), -1);
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const parser::Object& o = objects[i];
-    if (parser::isMaterial(o.type)) table[i] = decode(scene, o, functions);
+    if (!parser::isMaterial(o.type)) continue;
+    MaterialParams params = decode(scene, o, functions);
+    if (std::holds_alternative<std::monostate>(params)) continue;
+    table.slot_[i] = static_cast<std::int32_t>(table.params_.size());
+    table.params_.push_back(std::move(params));
   }
   return table;
 }

@@ -101,12 +101,31 @@ struct BrtdfMaterial {
 using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
                                     FunctionMaterial, BrtdfMaterial>;
 
-// One MaterialParams per scene object, filled for material objects (and
-// aliases standing for one), std::monostate elsewhere. Throws
-// parser::SceneError for the first object the engine cannot render and for
-// bad argument counts. Function materials compile their expressions and
-// functions with `functions`.
-std::vector<MaterialParams> buildMaterials(const parser::Scene& scene, FunctionCompiler& functions);
+// The decoded material of every scene object: material objects (and aliases
+// standing for one) have theirs, every other object std::monostate. Only
+// the materials are stored, beside one index per object, since a
+// MaterialParams is a few hundred bytes and most objects of a large scene
+// are surfaces.
+class MaterialTable {
+ public:
+  const MaterialParams& operator[](std::size_t object) const {
+    const std::int32_t slot = slot_[object];
+    return slot < 0 ? kNone : params_[static_cast<std::size_t>(slot)];
+  }
+  std::size_t size() const { return slot_.size(); }
+
+ private:
+  friend MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& functions);
+  static const MaterialParams kNone;
+  std::vector<std::int32_t> slot_;  // per object: index into params_, or -1
+  std::vector<MaterialParams> params_;
+};
+
+// Decodes every material of the scene. Throws parser::SceneError for the
+// first object the engine cannot render and for bad argument counts.
+// Function materials compile their expressions and functions with
+// `functions`.
+MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& functions);
 
 // Radiance's istransp(): a material rays may see through (rpict -i passes
 // through it; a mirror's alternate of this kind is shown to every ray).

@@ -204,7 +204,7 @@ class RayEngine {
   RenderOptions options_;
   Intersector intersect_;
   double scene_size_;
-  std::vector<MaterialParams> materials_;
+  MaterialTable materials_;
   Patterns patterns_;
   LightSources lights_;
   // One cache shared by all threads (lock-free lookups, see ambient_cache.h).
