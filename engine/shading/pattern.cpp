@@ -656,7 +656,9 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path,
   // materials themselves (alternates, sources).
   for (std::int32_t i = 0; i < n; ++i) {
     const parser::Object& o = at(i);
-    if (parser::isSurface(o.type) && o.modifier != parser::kVoid) walk(o.modifier);
+    // An instance's modifier shades what is in it (o_instance()).
+    if ((parser::isSurface(o.type) || o.type == parser::Type::instance) && o.modifier != parser::kVoid)
+      walk(o.modifier);
     else if (flags(i) & parser::kMaterial) walk(i);
   }
   for (std::int32_t i = 0; i < n; ++i)
