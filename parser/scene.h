@@ -66,7 +66,9 @@ class Scene {
 
   // Reads scene text (named `where` in messages, e.g. "scene.rad").
   void readText(std::string text, const std::string& where, const ParseOptions& options);
-  // Reads a file; "-" is standard input.
+  // Reads a file; "-" is standard input; an argument starting with '!' is a
+  // command whose output is read (as oconv takes its arguments), placed as
+  // "!command:line".
   void readFile(const std::string& path, const ParseOptions& options);
 
   // Appends another scene's objects (an instanced octree's, as Radiance loads
@@ -130,7 +132,7 @@ class Scene {
   std::optional<std::size_t> scene_objects_;  // set once instanced objects are appended
 };
 
-// Parses the files in order ("-" = standard input).
+// Parses the files in order ("-" = standard input, "!command" its output).
 Scene parseFiles(const std::vector<std::string>& paths, const ParseOptions& options = {});
 Scene parseText(std::string text, const std::string& where = "input", const ParseOptions& options = {});
 
