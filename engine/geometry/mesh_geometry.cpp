@@ -97,7 +97,7 @@ void addMesh(const parser::Scene& scene, std::int32_t index, std::vector<MeshFac
   if (!use) fail("mesh not loaded");  // parseFiles()/parseText() load every mesh
   auto placement = std::make_unique<MeshPlacement>();
   MeshPlacement& p = *placement;
-  p.file = use->file.get();
+  p.file = use->file;
   p.modifier = o.modifier;
   p.first_material = use->first_material;
   // The transform after the file name (Radiance's fullxf(); a negative

@@ -34,9 +34,10 @@ struct MeshFacet {
 bool intersect(const MeshFacet& f, const Vec3& o, const Vec3& d, double t_lo, double t_hi, ShapeHit& hit);
 
 // A mesh object: its file, its transform, and its vertices' unit normals
-// placed in the world.
+// placed in the world. The file is shared with the scene, so that the
+// geometry stays valid when the parser::Scene it was built from is gone.
 struct MeshPlacement {
-  const parser::MeshFile* file = nullptr;
+  std::shared_ptr<const parser::MeshFile> file;
   std::int32_t modifier = -1;        // the mesh object's modifier (parser::kVoid when void)
   std::int32_t first_material = -1;  // where the file's modifiers are among the scene's objects
   FunctionTransform transform;       // forward: mesh to world (patterns on the triangles' own materials)
