@@ -1,14 +1,19 @@
 // Instances in the whole ray calculation: a scene of instances (nested,
-// transformed, scaled, with patterns inside) shades as the same scene
-// flattened with xform; what emits inside an instance lights nothing.
+// transformed, scaled, with patterns inside, meshes and text patterns too)
+// shades as the same scene flattened with xform; what emits inside an
+// instance lights nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "engine/geometry/instance_test_support.h"
 #include "engine/tracer.h"
 #include "parser/scene.h"
+#include "rad/raypath.h"
 
 namespace engine {
 namespace {
@@ -95,6 +100,65 @@ TEST(TracerInstance, RendersAsTheFlattenedScene) {
   // Identical in practice (every pixel, bit for bit, with this build); the
   // transforms are applied in another order than xform's, so a pixel whose
   // ray grazes an edge might fall either way.
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_LE(differ, kN * kN / 200);
+}
+
+// tests/data/instance_meshes: an octree holding meshes (their own materials,
+// text among them, and a modifier of the octree's with a text pattern) and a
+// polygon with a colortext, instanced directly and through another octree
+// (nested, mirrored), against the scene flattened with xform (which leaves
+// the meshes' own materials in the meshes' coordinates and gives the
+// octree's patterns its transform).
+TEST(TracerInstance, MeshesAndTextInsideInstancesRenderAsFlattened) {
+  const std::string dir = CAPICT_SOURCE_DIR "/tests/data/instance_meshes";
+  parser::ParseOptions in_dir;
+  in_dir.commands.cwd = dir;
+  const auto read = [&](const std::string& file) {
+    std::ifstream f(dir + "/" + file);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const std::string part = read("part.rad");
+  const std::string holder = read("holder.rad");
+  const OctreeLoader load = [&](const std::string& file, const parser::Place&) {
+    return parser::parseText(file == "part.oct" ? part : holder, file, in_dir);
+  };
+  const std::string lights =
+      "void light lamp 0 0 3 40 40 40\nlamp sphere bulb 0 0 4 2 1.2 2.8 .15\n"
+      "void light sky 0 0 3 4 4 4\nsky polygon panel 0 0 12 -1 -1 4  -1 5 4  5 5 4  5 -1 4\n";
+  const std::string board = "void mesh board 11 sign.rtm -rx 90 -s .8 -rz 10 -t 1.1 3.3 1.5\n0\n0\n";
+  const std::string world = lights + board + "void instance a 7 part.oct -rz -20 -t .3 1.5 .01\n0\n0\n" +
+                            "void instance b 8 holder.oct -mx -s .9 -t 3.7 1.9 .03\n0\n0\n";
+  const std::string holder_flat = "void plastic stone 0 0 5 .4 .38 .35 0 0\n"
+                                  "stone polygon plinth 0 0 12  -.2 -.2 -.01  1.6 -.2 -.01  1.6 1.6 -.01  -.2 1.6 -.01\n" +
+                                  xformed({"-rz", "35", "-s", "1.1", "-t", ".6", "0", "0"}, part);
+  const std::string flat = lights + board + xformed({"-rz", "-20", "-t", ".3", "1.5", ".01"}, part) +
+                           xformed({"-mx", "-s", ".9", "-t", "3.7", "1.9", ".03"}, holder_flat);
+  const parser::Scene ws = parser::parseText(world, "world.rad", in_dir);
+  const parser::Scene fs = parser::parseText(flat, "flat.rad", in_dir);
+  RenderOptions options = directOnly();
+  options.function_path = rad::withToolchainLibrary(dir);  // tiny.fnt, rayinit.cal
+  const Tracer inst(ws, options, load);
+  const Tracer ref(fs, options);
+  constexpr int kN = 64;
+  int differ = 0, lit = 0;
+  double worst = 0;
+  for (int j = 0; j < kN; ++j)
+    for (int i = 0; i < kN; ++i) {
+      Ray r;
+      r.origin_world = Vec3(2.0123, -.6456, 1.9089);
+      r.dir_world = Vec3(-.7 + 1.4 * (i + .5) / kN, 1.0, -.4 - .6 + 1.2 * (j + .5) / kN).normalized();
+      Sampler sa(1, static_cast<std::uint64_t>(j * kN + i)), sb = sa;
+      const TraceResult a = inst.trace(r, {}, sa);
+      const TraceResult b = ref.trace(r, {}, sb);
+      for (int c = 0; c < 3; ++c)
+        worst = std::max(worst, std::abs(a.radiance[c] - b.radiance[c]) / (1e-3 + std::abs(b.radiance[c])));
+      if (b.radiance[0] > 0.01) ++lit;
+      if (a.radiance[0] != b.radiance[0] || a.radiance[1] != b.radiance[1] || a.radiance[2] != b.radiance[2]) ++differ;
+    }
+  EXPECT_GT(lit, kN * kN / 4);
+  RecordProperty("worst_relative_difference", std::to_string(worst));
+  RecordProperty("pixels_not_identical", differ);
   EXPECT_LT(worst, 1e-5);
   EXPECT_LE(differ, kN * kN / 200);
 }

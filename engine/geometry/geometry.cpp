@@ -83,6 +83,12 @@ struct GeometryData {
   std::vector<std::unique_ptr<GeometryData>> octrees;
   std::vector<Placement> placements;
   std::vector<std::int32_t> placement_of_geometry;  // Embree geometry ID in `scene` -> placement, or -1
+  // The coordinates the own materials of a mesh inside an instance see
+  // (Radiance's rox: the mesh's transform, then the instance's): for
+  // placement k whose objects keep their materials, mesh_frames from
+  // mesh_frame_first[k], one per mesh object of its octree.
+  std::vector<std::size_t> mesh_frame_first;
+  std::vector<FunctionTransform> mesh_frames;
 
   GeometryData() = default;
   GeometryData(const GeometryData&) = delete;
@@ -265,8 +271,8 @@ class Builder {
         case Type::ring: ring(o, index); break;
         case Type::source: out_.sources.push_back(index); break;
         case Type::mesh:
-          if (in_octree_)
-            fail(o, o.type, "a mesh inside an instanced octree is not supported yet");
+          // Inside an instanced octree the triangles are placed in the
+          // octree's coordinates, as o_mesh() traces the instance's ray.
           addMesh(scene_, index, out_.mesh_facets.shapes, out_.mesh_facets.boxes, out_.mesh_placements);
           break;
         case Type::instance:
@@ -524,6 +530,14 @@ SceneGeometry SceneGeometry::buildFrom(const parser::Scene& scene, const Instanc
       m.octrees.push_back(std::move(o));
     }
     m.placements = flattenInstances(*instanced);
+    m.mesh_frame_first.assign(m.placements.size(), 0);
+    for (std::size_t k = 0; k < m.placements.size(); ++k) {
+      const Placement& p = m.placements[k];
+      m.mesh_frame_first[k] = m.mesh_frames.size();
+      if (p.shading_object >= 0) continue;  // the instance's modifier shades, in its own frame
+      for (const auto& mesh : m.octrees[static_cast<std::size_t>(p.octree)]->mesh_placements)
+        m.mesh_frames.push_back(placedFrame(mesh->transform, p.transform));
+    }
     // The scene's bounds hold every placed octree's box.
     for (const Placement& p : m.placements) {
       const GeometryData& o = *m.octrees[static_cast<std::size_t>(p.octree)];
@@ -639,8 +653,27 @@ std::optional<SurfaceHit> SceneGeometry::intersect(const Ray& ray) const {
   hit.object = ctx.object;
   hit.flat = ctx.flat;
   if (ctx.placement >= 0) {
-    const Placement& p = m.placements[static_cast<std::size_t>(ctx.placement)];
+    const auto k = static_cast<std::size_t>(ctx.placement);
+    const Placement& p = m.placements[k];
+    const GeometryData& o = *m.octrees[static_cast<std::size_t>(p.octree)];
     if (p.framed) hit.placement = &p.frame;
+    if (rh.hit.geomID == o.mesh_geometry && o.mesh_geometry != RTC_INVALID_GEOMETRY_ID) {
+      // A mesh in the instance: finished in the octree's coordinates as
+      // o_mesh() does there, then brought back as o_instance() brings the
+      // perturbation and (u,v) (even under an instance with a modifier).
+      const MeshFacet& facet = o.mesh_facets.shapes[rh.hit.primID];
+      SurfaceHit local;
+      local.point_world = pointToLocal(p.transform, hit.point_world);
+      local.normal_world = facet.normal_world;
+      finishMeshHit(o.mesh_placements, facet, local);
+      hit.uv = local.uv;
+      hit.perturbation = perturbationToWorld(p.transform, local.perturbation);
+      if (p.shading_object < 0) {
+        hit.modifier = local.modifier;
+        hit.flat = local.flat;
+        if (local.placement) hit.placement = &m.mesh_frames[m.mesh_frame_first[k] + facet.placement];
+      }
+    }
   } else if (rh.hit.geomID == m.mesh_geometry && m.mesh_geometry != RTC_INVALID_GEOMETRY_ID) {
     finishMeshHit(m.mesh_placements, m.mesh_facets.shapes[rh.hit.primID], hit);
   }

@@ -176,4 +176,19 @@ Vec3 pointToWorld(const InstanceTransform& xf, const Vec3& p_local) {
   return Vec3(p[0], p[1], p[2]);
 }
 
+Vec3 pointToLocal(const InstanceTransform& xf, const Vec3& p_world) {
+  const auto p = xf.inverse.point(p_world.data());
+  return Vec3(p[0], p[1], p[2]);
+}
+
+Vec3 perturbationToWorld(const InstanceTransform& xf, const Vec3& pert_local) {
+  if (pert_local == Vec3::Zero()) return pert_local;
+  const auto v = xf.forward.vector(pert_local.data());
+  return Vec3(v[0], v[1], v[2]) / xf.forward.scale;
+}
+
+FunctionTransform placedFrame(const FunctionTransform& inner, const InstanceTransform& xf) {
+  return FunctionTransform{chain(xf.inverse, inner.inverse), chain(inner.forward, xf.forward), false};
+}
+
 }  // namespace engine

@@ -121,5 +121,13 @@ LocalRay toLocal(const InstanceTransform& xf, const Vec3& origin_world, const Ve
 // A unit normal from an octree's coordinates to the scene's (o_instance()'s rule).
 Vec3 normalToWorld(const InstanceTransform& xf, const Vec3& n_local);
 Vec3 pointToWorld(const InstanceTransform& xf, const Vec3& p_local);
+Vec3 pointToLocal(const InstanceTransform& xf, const Vec3& p_world);
+// A normal's perturbation (Radiance's pert, in the octree's units per unit
+// normal) in the scene's: o_instance()'s linear part over the scale.
+Vec3 perturbationToWorld(const InstanceTransform& xf, const Vec3& pert_local);
+// Coordinates defined inside an octree (`inner`: forward to the octree's,
+// inverse back; a mesh's) seen from the scene through the octree's
+// placement: o_instance()'s rox for a hit that brings its own.
+FunctionTransform placedFrame(const FunctionTransform& inner, const InstanceTransform& xf);
 
 }  // namespace engine

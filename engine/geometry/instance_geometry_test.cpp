@@ -230,14 +230,91 @@ TEST(Instance, MeshesOfTheSceneStayBesideInstances) {
   EXPECT_GT(hits, 50);
 }
 
-TEST(Instance, MeshInsideAnInstancedOctreeIsRefused) {
-  const std::string octree = "void mesh m 1 " CAPICT_SOURCE_DIR "/tests/data/meshes/flat.rtm\n0\n0\n";
-  const parser::Scene scene = parser::parseText("void instance i 1 m.oct\n0\n0\n", "w.rad");
-  const auto loader = [&](const std::string&, const parser::Place&) {
-    return parser::parseText("void plastic bandmat 0 0 5 .5 .5 .5 0 0\n" + octree, "m.oct");
+// Meshes inside instanced octrees (o_mesh() under o_instance()) against
+// the same meshes flattened with xform: the same hits, interpolated normals,
+// (u,v), materials, and the coordinates the triangles' own materials see.
+TEST(Instance, MeshesInsideInstancesHitAsFlattened) {
+  const std::string dir = CAPICT_SOURCE_DIR "/tests/data/meshes/";
+  // smooth.rtm: normals, its own materials; tex.rtm: (u,v), its own
+  // material; flat.rtm under a modifier of the octree's.
+  const std::string part = "void plastic grey 0 0 5 .5 .5 .5 0 0\n"
+                           "void mesh ball 9 " + dir + "smooth.rtm -s .5 -rz 30 -t 1.2 .2 .6\n0\n0\n"
+                           "void mesh grid 5 " + dir + "tex.rtm -rx 80 -s 1.2\n0\n0\n"
+                           "grey mesh facets 2 " + dir + "flat.rtm -mx\n0\n0\n";
+  const std::string holder = "void instance inner 9 part.oct -rz 40 -s 1.5 -t 0 3 0\n0\n0\n";
+  const std::string world =
+      "void instance a 7 part.oct -ry 20 -t 4 0 0\n0\n0\n"
+      "void instance b 8 holder.oct -mx -s .7 -t -3 1 .5\n0\n0\n";
+  const std::vector<std::string> xa{"-ry", "20", "-t", "4", "0", "0"};
+  const std::vector<std::string> xb{"-mx", "-s", ".7", "-t", "-3", "1", ".5"};
+  const std::vector<std::string> xi{"-rz", "40", "-s", "1.5", "-t", "0", "3", "0"};
+  const std::string flat_text = xformed(xa, part) + xformed(xb, xformed(xi, part));
+  const parser::Scene scene = parser::parseText(world, "world.rad");
+  const auto instanced =
+      InstancedScene::assemble(scene, loaderOf({{"part.oct", part}, {"holder.oct", holder}}));
+  const SceneGeometry inst = SceneGeometry::build(*instanced);
+  const parser::Scene flat_scene = parser::parseText(flat_text, "flat.rad");
+  const SceneGeometry flat = SceneGeometry::build(flat_scene);
+  const auto& io = instanced->objects();
+  const auto name = [](const parser::Scene& s, std::int32_t i) {
+    return i < 0 ? std::string("-") : std::string(s.objects()[static_cast<std::size_t>(i)].name);
   };
-  const auto instanced = InstancedScene::assemble(scene, loader);
-  EXPECT_THROW((void)SceneGeometry::build(*instanced), parser::SceneError);
+  int hits = 0, own = 0, smooth = 0, uv = 0;
+  for (const Ray& r : probes(flat.boundsMin(), flat.boundsMax(), 6000)) {
+    const auto a = inst.intersect(r);
+    const auto b = flat.intersect(r);
+    ASSERT_EQ(a.has_value(), b.has_value());
+    EXPECT_EQ(inst.occluded(r), flat.occluded(r));
+    if (!a) continue;
+    ++hits;
+    EXPECT_NEAR(a->t, b->t, 1e-9 * (1 + b->t));
+    EXPECT_NEAR((a->normal_world - b->normal_world).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((a->perturbation - b->perturbation).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((a->uv - b->uv).norm(), 0.0, 1e-9);
+    EXPECT_EQ(a->flat, b->flat);
+    EXPECT_EQ(name(io, a->object), name(flat_scene, b->object));
+    EXPECT_EQ(name(io, a->modifier), name(flat_scene, b->modifier));
+    // Patterns on the octree's modifiers see the octree's coordinates (the
+    // flattened scene's have xform's transform in their own arguments).
+    ASSERT_NE(a->placement, nullptr);
+    if (b->modifier >= 0) {
+      ASSERT_NE(b->placement, nullptr);
+      // The mesh's own coordinates, from either side.
+      ++own;
+      const auto pa = a->placement->inverse.point(a->point_world.data());
+      const auto pb = b->placement->inverse.point(b->point_world.data());
+      for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(pa[k], pb[k], 1e-9);
+      EXPECT_NEAR(a->placement->inverse.scale, b->placement->inverse.scale, 1e-12);
+      const Vec3 x = Vec3::UnitX();
+      const auto fa = a->placement->forward.vector(x.data());
+      const auto fb = b->placement->forward.vector(x.data());
+      for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(fa[k], fb[k], 1e-9);
+    }
+    smooth += b->perturbation != Vec3::Zero();
+    uv += b->uv != Vec2::Zero();
+  }
+  EXPECT_GT(hits, 500);
+  EXPECT_GT(own, 100);
+  EXPECT_GT(smooth, 100);
+  EXPECT_GT(uv, 20);
+}
+
+TEST(Instance, MeshInsideAnInstanceWithAModifier) {
+  // The instance's modifier shades, in the scene's coordinates; the mesh's
+  // normals and (u,v) still come through (o_instance() copies them).
+  const std::string dir = CAPICT_SOURCE_DIR "/tests/data/meshes/";
+  const std::string part = "void mesh grid 3 " + dir + "tex.rtm -s 2\n0\n0\n";
+  const parser::Scene scene = parser::parseText(
+      "void plastic gold 0 0 5 .8 .6 .1 0 0\ngold instance g 5 part.oct -t 0 0 1\n0\n0\n", "w.rad");
+  const auto instanced = InstancedScene::assemble(scene, loaderOf({{"part.oct", part}}));
+  const auto h = SceneGeometry::build(*instanced).intersect(ray({1.1, 1.3, 5}, {0, 0, -1}));
+  ASSERT_TRUE(h);
+  EXPECT_EQ(instanced->objects().objects()[static_cast<std::size_t>(h->object)].name, "g");
+  EXPECT_EQ(h->modifier, -1);
+  EXPECT_EQ(h->placement, nullptr);
+  EXPECT_NEAR(h->t, 4.0, 1e-9);
+  EXPECT_NEAR(h->uv.x(), 1.1, 1e-6);  // 2 * (1.1 / 2)
+  EXPECT_NEAR(h->uv.y(), .65, 1e-6);
 }
 
 TEST(Instance, WithoutALoaderInstancesAreRefused) {

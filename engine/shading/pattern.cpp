@@ -864,8 +864,15 @@ bool Patterns::values(const Step& s, const PatternHit& at, std::array<double, 3>
       for (std::size_t k = 0; k < 3; ++k) v[k] = s.constant[static_cast<int>(k)];
       return true;
     case Step::Source::text: {
-      // Text is laid out in the scene's own coordinates.
-      const bool inside = s.text->inText(at.hit->point_world);
+      // Text is laid out in the object's coordinates (text.c: Radiance's
+      // rox, a mesh's or an instance's, applied to the hit point; text has
+      // no transform of its own).
+      Vec3 p = at.hit->point_world;
+      if (at.hit->placement) {
+        const auto local = at.hit->placement->inverse.point(p.data());
+        p = Vec3(local[0], local[1], local[2]);
+      }
+      const bool inside = s.text->inText(p);
       for (std::size_t k = 0; k < 3; ++k)
         v[k] = inside ? s.foreground[static_cast<int>(k)] : s.background[static_cast<int>(k)];
       return true;

@@ -24,7 +24,13 @@ OctreeLoader octreeLoader(const std::string& raypath, const parser::ParseOptions
       throw parser::SceneError(where, e.what());
     }
     parser::OctreeFile& octree = *read;
-    if (octree.frozen()) return std::move(*octree.scene);
+    if (octree.frozen()) {
+      // Its meshes are read as rpict reads them (getmeshinst()): along
+      // RAYPATH, their stored modifiers joining the octree's objects.
+      parser::Scene scene = std::move(*octree.scene);
+      scene.loadMeshes(options);
+      return scene;
+    }
     // As rpict: the recorded names, read again from the current directory.
     return parser::parseFiles(octree.scene_files, options);
   };
