@@ -213,6 +213,53 @@ pd sphere databall 0 0 4 3.3 2.2 1.2 .3
   }
 }
 
+// Narrow white plastic strips, 2-3 cells wide, between the corners of the
+// indirect pass (spacing 8), against nothing, in front of a mirror (which has
+// no breakable component) and in front of glass (which has only its
+// reflection): the strips' corners lack their indirect light, and a test
+// that looked at corners only filled them with 0. Each strip must keep its
+// light: capict's mean over the strips within 1% of tpict's.
+TEST_F(Capict, ThinObjectsBetweenCornersKeepTheirComponents) {
+  const std::string strips = R"(void plastic white 0 0 5 .8 .8 .8 0 0
+void light sunlight 0 0 3 3 3 3
+sunlight source sun 0 0 4 .3 -1 .8 5
+!genbox white v1 .11 .01 2 | xform -t 1.03 3 .5
+!genbox white v2 .135 .01 2 | xform -t 1.47 3 .5
+!genbox white v3 .16 .01 2 | xform -t 2.21 3 .5
+!genbox white v4 .12 .01 2 | xform -t 2.83 3 .5
+!genbox white h1 2.6 .01 .1 | xform -t .7 3 1.02
+!genbox white h2 2.6 .01 .13 | xform -t .7 3 .51
+)";
+  write("strips.rad", strips);
+  // The mirror and the glass reflect a wall behind the camera (low enough
+  // to leave the strips in the sun).
+  const std::string wall = "white polygon wall 0 0 12 -2 -1 -1  -2 -1 2.5  6 -1 2.5  6 -1 -1\n";
+  write("mirror.rad", strips + wall + "void mirror chrome 0 0 3 .9 .9 .9\n"
+                                      "chrome polygon back 0 0 12 -2 4 -1  6 4 -1  6 4 4  -2 4 4\n");
+  write("glass.rad", strips + wall + "void glass pane 0 0 3 .9 .9 .9\n"
+                                     "pane polygon back 0 0 12 -2 4 -1  6 4 -1  6 4 4  -2 4 4\n");
+  const std::string options = "-ab 0 -av 1 1 1 ";
+  const rad::Picture none = render("tpict", options, "strips.rad");
+  for (const char* scene : {"strips.rad", "mirror.rad", "glass.rad"}) {
+    const rad::Picture t = render("tpict", options, scene);
+    const rad::Picture c = render("capict", options, scene);
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    // The strips' cells: where tpict sees them against nothing (what lies
+    // behind them is the same in every scene, so the cells are too).
+    double tsum = 0, csum = 0;
+    size_t cells = 0;
+    for (size_t i = 0; i < t.pixels.size(); ++i) {
+      if (rad::brightness(none.pixels[i]) <= 0.f) continue;
+      tsum += rad::brightness(t.pixels[i]);
+      csum += rad::brightness(c.pixels[i]);
+      ++cells;
+    }
+    ASSERT_GT(cells, 300u) << scene;
+    ASSERT_LT(cells, t.pixels.size() / 4) << scene;
+    EXPECT_NEAR(csum / tsum, 1.0, 0.01) << scene << ": capict " << csum / cells << ", tpict " << tsum / cells;
+  }
+}
+
 TEST_F(Capict, BuffersSumToTheComposite) {
   const rad::Picture c = render("capict", "-oc parts -oe all.exr -om map");
   // The EXR holds floats: its composite is the sum of its layers exactly.

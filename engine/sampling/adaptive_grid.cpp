@@ -46,11 +46,25 @@ class Grid {
  public:
   Grid(int w, int h, const CellFunction& cell, const AdaptiveTest& test, AdaptiveWorkspace& ws)
       : w_(w), h_(h), cell_(cell), floor_(test.floor), region_(test.region), noise_multiplier_(test.noise_multiplier),
-        noisy_(test.noise_multiplier > 0), edge_samples_(test.edge_samples), value_(std::move(ws.value)), span_(ws.span), noise_(ws.noise) {
+        noisy_(test.noise_multiplier > 0), edge_samples_(test.edge_samples), value_(std::move(ws.value)), span_(ws.span), noise_(ws.noise),
+        run_(ws.run) {
     const size_t n = static_cast<size_t>(w) * h;
     value_.assign(n, rad::Color{});
     span_.assign(n, std::numeric_limits<int>::max());
     if (noisy_) noise_.assign(n, 0.f);
+    if (region_) {
+      // run_[i]: how many cells to the right of cell i, in its row, share
+      // its region (capped: a longer run only means a split too many).
+      run_.resize(n);
+      tbb::parallel_for(0, h, [&](int y) {
+        const size_t row = static_cast<size_t>(y) * w;
+        run_[row + w - 1] = 0;
+        for (int x = w - 2; x >= 0; --x) {
+          const size_t i = row + x;
+          run_[i] = region_[i + 1] == region_[i] ? static_cast<std::uint16_t>(std::min(run_[i + 1] + 1, kMaxRun)) : 0;
+        }
+      });
+    }
   }
 
   const rad::Color& sample(int x, int y) {
@@ -98,6 +112,15 @@ class Grid {
     };
     bool differ = differs(c00, i00, c10, i10) || differs(c00, i00, c01, i01) || differs(c00, i00, c11, i11) ||
                   differs(c10, i10, c01, i01) || differs(c10, i10, c11, i11) || differs(c01, i01, c11, i11);
+    // Corners that agree share one region (else they differ): every row of
+    // the square must start in it and stay in it.
+    if (!differ && region_) {
+      const std::uint32_t r = region_[i00];
+      for (int y = y0; y <= y1 && !differ; ++y) {
+        const size_t i = index(x0, y);
+        differ = region_[i] != r || run_[i] < dx;
+      }
+    }
     if (!differ && edge_samples_) {
       // Cells on the edges that a neighbouring square has already computed
       // are free evidence: one that differs from the ends of its edge means
@@ -159,6 +182,8 @@ class Grid {
   rad::LargeBuffer<rad::Color> value_;  // taken from the workspace, handed to the result
   rad::LargeBuffer<int>& span_;
   rad::LargeBuffer<float>& noise_;  // per cell, when noisy_
+  static constexpr int kMaxRun = std::numeric_limits<std::uint16_t>::max();
+  rad::LargeBuffer<std::uint16_t>& run_;  // per cell, when region_ (see the constructor)
 };
 
 }  // namespace

@@ -56,6 +56,7 @@ struct AdaptiveWorkspace {
   rad::LargeBuffer<rad::Color> value;
   rad::LargeBuffer<int> span;
   rad::LargeBuffer<float> noise;
+  rad::LargeBuffer<std::uint16_t> run;
 };
 
 // The cell function: the value of cell (x, row_from_top). Called concurrently.
@@ -78,7 +79,12 @@ struct AdaptiveTest {
   // whatever their values (capict: cells whose first hits lie on different
   // surfaces, where a pass's value may be 0 on both sides of an edge that
   // hides a thin feature between the corners, or its incoming light may
-  // jump).
+  // jump). And a square whose corners share a region is still split when a
+  // cell inside it or on its edges lies in another region: a thin or small
+  // object between corners that all miss it (a strip against the sky, a
+  // pole in front of a mirror) would otherwise get its neighbours' value.
+  // Each row's runs of one region, counted once per grid, make that test
+  // cost a look-up per row of the square.
   const std::uint32_t* region = nullptr;
   // Also test the cells on a square's edges that a neighbouring square has
   // already computed against the ends of their edge (classic adaptive

@@ -115,6 +115,37 @@ TEST(AdaptiveGrid, RegionsRefineEdgesThatHideThinFeatures) {
   EXPECT_EQ(split.sampled[20 * w + 4], 0);
 }
 
+TEST(AdaptiveGrid, RegionsInsideASquareSplitIt) {
+  // Every corner of spacing 8 lies in region 0 with value 0; a vertical strip
+  // (columns 3-4), a horizontal one (row 13) and a single cell (20, 20), each
+  // lit and in a region of its own, lie between the corners. Corners alone
+  // never see them; the cells inside the squares do.
+  const int w = 33, h = 25;
+  auto region_of = [](int x, int y) -> std::uint32_t {
+    if (x == 3 || x == 4) return 1;
+    if (y == 13) return 2;
+    if (x == 20 && y == 20) return 3;
+    return 0;
+  };
+  const CellFunction f = [&](int x, int y) { return grey(region_of(x, y) ? 1.f : 0.f); };
+  std::vector<std::uint32_t> region(w * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) region[y * w + x] = region_of(x, y);
+  AdaptiveTest test;
+  test.spacing = 8;
+  test.region = region.data();
+  const AdaptiveResult split = adaptiveSample(w, h, f, test);
+  const AdaptiveResult plain = adaptiveSample(w, h, 8, 0.05, f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) EXPECT_EQ(split.value[y * w + x][0], f(x, y).value[0]) << x << ' ' << y;
+  EXPECT_EQ(plain.value[20 * w + 20][0], 0.f);
+  EXPECT_EQ(plain.value[13 * w + 30][0], 0.f);
+  // A square all in one region is still filled from its corners.
+  EXPECT_EQ(split.sampled[4 * w + 28], 0);
+  EXPECT_GT(split.sampleCount(), plain.sampleCount());
+  EXPECT_LT(split.sampleCount(), static_cast<std::size_t>(w * h) / 2);
+}
+
 TEST(AdaptiveGrid, EdgeSamplesOfANeighbourRefineASquare) {
   // Squares [0,8] and [8,16] (spacing 8). The left one refines (its corner
   // (0,0) is lit) and so computes (8,4) on the shared edge, which is lit by

@@ -173,7 +173,8 @@ ComponentBuffers sampleComponents(const ComponentTracer& tracer, const ImageSetu
   // involved, count as different whatever their values: the direct light is
   // often 0 on both sides of such an edge (a shadowed floor against a dark
   // gap), and a lit sliver between the corners would be lost, where apict
-  // sees the edge in the breakable part of its total. Without breakable
+  // sees the edge in the breakable part of its total. A square with another
+  // surface inside it splits too (AdaptiveTest::region). Without breakable
   // components the test is apict's.
   {
     const BufferSampling& s = options.sampling[index(BufferId::direct)];
@@ -231,7 +232,10 @@ ComponentBuffers sampleComponents(const ComponentTracer& tracer, const ImageSetu
     const rad::LargeBuffer<rad::Color>& direct = out.radiance[index(BufferId::direct)];
     // Incoming light is smooth across a surface but not across the edge
     // between two (a gap between books shows the shelf deep behind them):
-    // corners on different surfaces that have the component differ.
+    // corners on different surfaces that have the component differ, and a
+    // square splits where a cell inside it lies on another surface or has
+    // the component its corners lack (a strip between corners on the sky or
+    // a mirror, which would get their 0).
     tbb::parallel_for(size_t{0}, n, [&](size_t i) {
       floor[i] = divideChannels(direct[i], cells[i].coef(k));
       region[i] = cells[i].has(k) ? surface[i] : 0;
