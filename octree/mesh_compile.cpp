@@ -23,6 +23,15 @@ constexpr int kHasNormals = 2, kHasUv = 4;
 constexpr double kCosTolerance = 0.999995;  // tmesh.h COSTOL: normals this close to the face's are dropped
 constexpr double kMargin = 10 * kTiny;      // around the mesh's bounds (OMARGIN)
 constexpr double kTwo32 = 4294967296.0;
+
+// A fraction in [0, 1] scaled to 32 bits. Rounding can make a point just inside
+// the cube's far face land on exactly 2^32; obj2mesh's cast, as compiled for
+// x86-64, goes through a 64-bit integer and keeps the low 32 bits (0), so we
+// do the same, explicitly, rather than rely on an undefined conversion.
+std::uint32_t toQuantum(double scaled) {
+  return static_cast<std::uint32_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(scaled)));
+}
+
 constexpr int kMeshMagic = 8 + 311;  // MESHMAGIC; plus sizeof(OBJECT)
 
 using Uv = std::array<double, 2>;
@@ -140,14 +149,14 @@ class MeshAssembly {
     const Vec3 v = t.corner(k);
     for (std::size_t i = 0; i < 3; ++i) {
       if (!(v[i] >= cube_.origin[i] && v[i] < cube_.origin[i] + cube_.size)) return std::nullopt;
-      key.xyz[i] = static_cast<std::uint32_t>(kTwo32 * (v[i] - cube_.origin[i]) / cube_.size);
+      key.xyz[i] = toQuantum(kTwo32 * (v[i] - cube_.origin[i]) / cube_.size);
     }
     if (t.flags & kHasNormals) key.normal = parser::encodeDirection(t.normal[k]);
     if (t.flags & kHasUv) {
       for (std::size_t i = 0; i < 2; ++i) {
         const double u = t.uv[k][i];
         if (!(u > uv_min_[i] && u < uv_max_[i])) return std::nullopt;
-        key.uv[i] = static_cast<std::uint32_t>(kTwo32 * (u - uv_min_[i]) / (uv_max_[i] - uv_min_[i]));
+        key.uv[i] = toQuantum(kTwo32 * (u - uv_min_[i]) / (uv_max_[i] - uv_min_[i]));
       }
     }
     const auto found = ids_.find(key);

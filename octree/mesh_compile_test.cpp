@@ -52,7 +52,7 @@ TEST_P(RealObj2mesh, SameBytes) {
   EXPECT_TRUE(ours == theirs);
 }
 
-INSTANTIATE_TEST_SUITE_P(Meshes, RealObj2mesh, ::testing::Values("smooth", "flat", "tex", "torus", "soup"));
+INSTANTIATE_TEST_SUITE_P(Meshes, RealObj2mesh, ::testing::Values("smooth", "flat", "tex", "torus", "soup", "farface"));
 
 std::string errorOf(const std::string& text) {
   try {

@@ -15,6 +15,9 @@ passed=0
 failed=0
 logdir=$(mktemp -d)
 trap 'rm -rf "$logdir"' EXIT
+# Each section's start with the seconds since this script began: CI's budget
+# is 20 minutes on 2 cores, and these lines tell where it goes.
+section() { echo "== $* (at ${SECONDS} s)"; }
 
 # Runs ctest in build dir $1 (extra args after), adds its counts to the totals.
 run_ctest() {
@@ -36,7 +39,7 @@ run_ctest() {
   if [ "$status" -ne 0 ] && [ "$bad" -eq 0 ]; then failed=$((failed + 1)); fi
 }
 
-echo "== release build and tests"
+section "release build and tests"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
 run_ctest build
@@ -69,7 +72,7 @@ tidy_files() {
 }
 
 if [ "${CAPICT_NO_TIDY:-0}" != "1" ]; then
-  echo "== clang-tidy: naming convention"
+  section "clang-tidy: naming convention"
   if ! command -v clang-tidy >/dev/null 2>&1; then
     echo "test.sh: clang-tidy is not installed, naming check skipped" >&2
   else
@@ -104,16 +107,19 @@ if [ "${CAPICT_NO_TIDY:-0}" != "1" ]; then
 fi
 
 if [ "${CAPICT_NO_SANITIZE:-0}" != "1" ]; then
-  echo "== sanitizer build (ASan+UBSan) and tests"
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAPICT_SANITIZE=ON -DCAPICT_BENCH=OFF >/dev/null
+  section "sanitizer build (ASan+UBSan) and tests"
+  # Line tables only (-g1): enough for the sanitizers' stack traces, and the
+  # build is a good part of CI's time.
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+    -DCAPICT_SANITIZE=ON -DCAPICT_BENCH=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
   # The slow conformance renders (label "slow") run in the release pass only.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build-asan -LE slow
 fi
 
 if [ "${CAPICT_NO_FUZZ:-0}" != "1" ]; then
-  echo "== fuzzing the readers (libFuzzer, ${CAPICT_FUZZ_SECONDS:-20} s each)"
-  if bash scripts/fuzz.sh "${CAPICT_FUZZ_SECONDS:-20}"; then
+  section "fuzzing the readers (libFuzzer, ${CAPICT_FUZZ_SECONDS:-12} s each)"
+  if bash scripts/fuzz.sh "${CAPICT_FUZZ_SECONDS:-12}"; then
     passed=$((passed + 1))
   else
     echo "test.sh: a fuzzer found a problem (see above)" >&2
@@ -122,5 +128,5 @@ if [ "${CAPICT_NO_FUZZ:-0}" != "1" ]; then
 fi
 
 echo
-echo "capict: $passed passed, $failed failed"
+echo "capict: $passed passed, $failed failed (${SECONDS} s)"
 [ "$failed" -eq 0 ]

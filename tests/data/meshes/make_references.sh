@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 build=${1:-../../../build}
-for m in smooth flat tex torus soup; do obj2mesh -a mats.rad "$m.obj" "$m.rtm"; done
+for m in smooth flat tex torus soup farface; do obj2mesh -a mats.rad "$m.obj" "$m.rtm"; done
 view="-vp 2 -.6 1.9 -vd 0 1 -.4 -vh 70 -vv 60 -x 200 -y 200"
 render="-ab 0 -av .02 .02 .02 -ps 1 -pj 0 -dj 0"
 for scene in $(cat scenes.txt); do
