@@ -1,8 +1,11 @@
 // tpict on meshes inside instanced octrees (tests/data/instance_meshes:
 // frozen octrees (oconv -f) holding meshes (obj2mesh),
 // instanced twice, once nested and mirrored) and on text patterns inside
-// instances and on meshes' own materials: the scene flattened with xform
-// must give the same pixels.
+// instances and on meshes' own materials, against real rpict's picture
+// (make_references.sh there; README.md gives the commands), direct only and
+// deterministic: the mean luminance within 1% and no fewer pixels within 5%
+// than rpict against itself under other random numbers, minus one point.
+// Then the scene flattened with xform must give the same pixels.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -12,7 +15,7 @@
 #include <filesystem>
 #include <string>
 
-#include "tests/conformance_support.h"
+#include "tests/rpict_conformance.h"
 
 namespace {
 
@@ -21,6 +24,14 @@ namespace fs = std::filesystem;
 const fs::path kData = fs::path(CAPICT_SOURCE_DIR) / "tests" / "data" / "instance_meshes";
 constexpr const char* kOptions =
     "-vp 2 -.6 1.9 -vd 0 1 -.4 -vh 70 -vv 60 -x 200 -y 200 -ab 0 -av .02 .02 .02 -ps 1 -pj 0 -dj 0";
+
+TEST(InstanceMeshConformance, MatchesRpict) {
+  // rpict -u+ against the reference: make_references.sh, the lowest of three
+  // runs (the scene uses no random numbers).
+  constexpr double kRpictWithin5 = 1.0;
+  conformance::expectMatchesRpict(kData, conformance::RpictScene{"instmesh", kRpictWithin5}, kOptions, TPICT_PATH,
+                                  PCOMPARE_PATH);
+}
 
 std::string pixels(const fs::path& p) {
   std::string text;
