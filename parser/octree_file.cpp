@@ -92,6 +92,7 @@ class OctreeReader {
     out_.object_count = integer(out_.object_size);
     if (out_.object_count < 0 || out_.object_count > std::numeric_limits<std::int32_t>::max())
       fail("bad object count " + std::to_string(out_.object_count));
+    keep_tree_ = options_.tree || (options_.tree_if_recorded && !out_.frozen());
     readTree();
     if (out_.frozen() && options_.objects) readObjects();
     return std::move(out_);
@@ -167,7 +168,7 @@ class OctreeReader {
              std::to_string(out_.object_count) + ")");
       set_.push_back(static_cast<std::int32_t>(o));
     }
-    return options_.tree ? out_.tree.addSet(set_) : OctreeTree::kEmpty;
+    return keep_tree_ ? out_.tree.addSet(set_) : OctreeTree::kEmpty;
   }
 
   // A leaf, or a tree node whose children come next (kTreePending).
@@ -201,7 +202,7 @@ class OctreeReader {
     while (!stack.empty()) {
       Pending& top = stack.back();
       if (top.next == 8) {
-        done = options_.tree ? out_.tree.addTreeNode(top.kids) : OctreeTree::kEmpty;
+        done = keep_tree_ ? out_.tree.addTreeNode(top.kids) : OctreeTree::kEmpty;
         stack.pop_back();
         if (stack.empty()) break;
         Pending& parent = stack.back();
@@ -214,7 +215,7 @@ class OctreeReader {
       else
         top.kids[static_cast<std::size_t>(top.next++)] = n;
     }
-    out_.tree.setRoot(options_.tree ? done : OctreeTree::kEmpty);
+    out_.tree.setRoot(keep_tree_ ? done : OctreeTree::kEmpty);
   }
 
   // The frozen scene (sceneio.c's readscene): the type table, then objects.
@@ -273,6 +274,7 @@ class OctreeReader {
   const std::string& name_;
   const OctreeReadOptions& options_;
   std::size_t pos_ = 0;
+  bool keep_tree_ = true;
   std::vector<std::int32_t> set_;
   OctreeFile out_;
 };

@@ -88,6 +88,9 @@ class OctreeTree {
 // non-frozen octree.
 struct OctreeReadOptions {
   bool tree = true;     // keep the subdivision (otherwise it is checked and skipped)
+  // Keep it anyway when the octree records its scene files: the renderers'
+  // staleness check needs it then, never for a frozen one.
+  bool tree_if_recorded = false;
   bool objects = true;  // read a frozen octree's objects into `scene`
 };
 

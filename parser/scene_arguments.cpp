@@ -6,6 +6,7 @@
 
 #include "parser/command.h"
 #include "parser/error.h"
+#include "parser/octree_loader.h"
 #include "rad/byte_io.h"
 
 namespace parser {
@@ -32,44 +33,12 @@ std::optional<std::string> fileStart(const std::string& path, std::size_t bytes)
   }
 }
 
-// Re-reads the files an octree records, with every error naming the octree.
-// (Meshes' modifiers are not yet loaded: the octree does not count them.)
-Scene readRecordedFiles(const OctreeFile& oct, const std::string& name, const ParseOptions& options) {
-  try {
-    Scene scene;
-    for (const std::string& f : oct.scene_files) scene.readFile(f, options);
-    return scene;
-  } catch (const SceneError& e) {
-    throw SceneError(rad::FileLoc{name}, std::string("in its recorded scene files: ") + e.what());
-  } catch (const rad::IoError& e) {
-    throw rad::IoError(rad::FileLoc{name}, std::string("recorded scene file ") + e.what());
-  }
-}
-
-// rpict's checks that the recorded files still are what the octree was made
-// of: the same number of objects, and no modifier where the tree has a surface.
-void checkStale(const OctreeFile& oct, const Scene& scene, const std::string& name) {
-  if (static_cast<std::int64_t>(scene.objects().size()) != oct.object_count)
-    throw SceneError(rad::FileLoc{name}, "bad object count (" + std::to_string(oct.object_count) +
-                                             " in the octree, " + std::to_string(scene.objects().size()) +
-                                             " in its scene files); octree stale?");
-  for (std::size_t s = 0; s < oct.tree.setCount(); ++s)
-    for (const std::int32_t i : oct.tree.set(static_cast<OctreeTree::Node>(-static_cast<std::int64_t>(s) - 2))) {
-      const Object& o = scene.objects()[static_cast<std::size_t>(i)];
-      if (isModifier(o.type))
-        throw SceneError(rad::FileLoc{name}, "modifier in tree (" + std::string(typeName(o.type)) + " '" +
-                                                 std::string(o.name) + "' at " + scene.location(o) +
-                                                 "); octree stale?");
-    }
-}
-
 SceneInput fromOctree(OctreeFile oct, const std::string& name, const ParseOptions& options) {
+  LoadedOctree loaded = loadOctree(std::move(oct), name, options);
   SceneInput in;
-  in.cube = oct.cube;
-  in.octree_header = oct.header.withoutFormat().lines;
-  in.scene = oct.frozen() ? std::move(*oct.scene) : readRecordedFiles(oct, name, options);
-  checkStale(oct, in.scene, name);
-  in.scene.loadMeshes(options);
+  in.scene = std::move(loaded.scene);
+  in.cube = loaded.cube;
+  in.octree_header = std::move(loaded.header);
   return in;
 }
 
@@ -90,7 +59,7 @@ SceneInput readSceneArguments(const std::vector<std::string>& arguments, const P
       std::string output = runArgumentCommand(arg, options.commands);
       if (looksLikeOctree(output)) {
         if (arguments.size() > 1) refuseMixing(arg, arguments.size());
-        return fromOctree(readOctree(output, arg), arg, options);
+        return fromOctree(readOctree(output, arg, kLoadReadOptions), arg, options);
       }
       in.scene.readText(std::move(output), arg, inner);
       continue;
@@ -107,7 +76,7 @@ SceneInput readSceneArguments(const std::vector<std::string>& arguments, const P
       if (std::optional<std::string> all = fileStart(path, 0)) {
         if (looksLikeOctree(*all)) {
           if (arguments.size() > 1) refuseMixing(arg, arguments.size());
-          return fromOctree(readOctree(*all, arg), arg, options);
+          return fromOctree(readOctree(*all, arg, kLoadReadOptions), arg, options);
         }
         in.scene.readText(std::move(*all), arg, options);
         continue;
@@ -116,12 +85,19 @@ SceneInput readSceneArguments(const std::vector<std::string>& arguments, const P
     const std::optional<std::string> head = fileStart(path, kSniffBytes);
     if (head && looksLikeOctree(*head)) {
       if (arguments.size() > 1) refuseMixing(arg, arguments.size());
-      return fromOctree(readOctreeFile(path), arg, options);
+      return fromOctree(readOctreeFile(path, kLoadReadOptions), arg, options);
     }
     in.scene.readFile(arg, options);
   }
   in.scene.loadMeshes(options);
   return in;
+}
+
+SceneInput readOctreeStream(std::string_view bytes, const std::string& name, const ParseOptions& options) {
+  if (!looksLikeOctree(bytes))
+    throw SceneError(rad::FileLoc{name}, bytes.empty() ? "not an octree (nothing to read)"
+                                                       : "not an octree (only an octree is read from standard input)");
+  return fromOctree(readOctree(bytes, name, kLoadReadOptions), name, options);
 }
 
 }  // namespace parser

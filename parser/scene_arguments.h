@@ -7,6 +7,7 @@
 // a frozen one brings its objects. Meshes are loaded (Scene::loadMeshes).
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "parser/octree_file.h"
@@ -27,5 +28,10 @@ struct SceneInput {
 // takes one); a missing or changed recorded file, or an octree whose object
 // count or tree no longer fits its files, is an error naming the octree.
 SceneInput readSceneArguments(const std::vector<std::string>& arguments, const ParseOptions& options = {});
+
+// rpict's scene when it is given no argument: the octree held in `bytes`
+// (all of standard input), named `name` in messages. Only an octree, as
+// rpict reads there: anything else is a SceneError ("not an octree").
+SceneInput readOctreeStream(std::string_view bytes, const std::string& name, const ParseOptions& options = {});
 
 }  // namespace parser

@@ -107,6 +107,71 @@ errors)
   expect_fail_with 1 "frozen.oct: an octree must be the only scene argument" "$BIN/apict" $VIEW mat.rad frozen.oct
   expect_fail_with 1 "truncated octree" "$BIN/capict" $VIEW cut.oct
   ;;
+instances)
+  # The octrees instances name are read and checked as the scene argument is
+  # (one loader): a missing, truncated or corrupt octree, a recorded file
+  # missing or changed, each named with the instance.
+  printf 'void instance piece 1 files.oct\n0\n0\n' > inst.rad
+  printf 'void instance piece 1 frozen.oct\n0\n0\n' > instf.rad
+  # shellcheck disable=SC2086
+  pixels inst.px "$BIN/tpict" $VIEW -ab 0 inst.rad
+  # shellcheck disable=SC2086
+  pixels instf.px "$BIN/tpict" $VIEW -ab 0 instf.rad
+  cmp -s inst.px instf.px || fail "an instance of files.oct differs from one of frozen.oct"
+  printf 'void instance lost 1 none.oct\n0\n0\n' > lost.rad
+  expect_fail_with 2 "lost.rad:1: instance 'lost': cannot find octree file \"none.oct\"" "$BIN/tpict" $VIEW lost.rad
+  head -c 300 files.oct > cut.oct
+  printf 'void instance piece 1 cut.oct\n0\n0\n' > cut.rad
+  expect_fail_with 1 "cut.rad:1: instance 'piece': " "$BIN/tpict" $VIEW cut.rad
+  grep -qF "cut.oct: truncated octree" err || fail "truncated instance octree: $(cat err)"
+  { printf '#?RADIANCE\nFORMAT=Radiance_octree\n\n'; head -c 200 /dev/urandom | tr -d '\001'; } > garbage.oct
+  printf 'void instance piece 1 garbage.oct\n0\n0\n' > garbage.rad
+  expect_fail_with 1 "garbage.rad:1: instance 'piece': " "$BIN/capict" $VIEW garbage.rad
+  grep -qF "garbage.oct: incompatible octree format" err || fail "corrupt instance octree: $(cat err)"
+  mkdir away && cp files.oct geom.rad inst.rad away/
+  cd away && expect_fail_with 2 "inst.rad:1: instance 'piece': " "$BIN/tpict" $VIEW inst.rad; cd ..
+  grep -qF "files.oct: recorded scene file mat.rad: cannot open" away/err || fail "missing recorded file: $(cat away/err)"
+  mkdir changed && cp files.oct mat.rad inst.rad changed/ && { cat geom.rad; echo "white sphere extra 0 0 4 1 1 1 .1"; } > changed/geom.rad
+  cd changed && expect_fail_with 1 "inst.rad:1: instance 'piece': " "$BIN/apict" $VIEW inst.rad; cd ..
+  grep -qF "files.oct: bad object count (" changed/err || fail "changed recorded file: $(cat changed/err)"
+  grep -qF "octree stale?" changed/err || fail "stale instance octree message: $(cat changed/err)"
+  mkdir swapped && cp files.oct mat.rad inst.rad swapped/ && sed 's/^paint sphere ball 0 0 4 /void plastic ball 0 0 5 .5 /' geom.rad > swapped/geom.rad
+  cd swapped && expect_fail_with 1 "inst.rad:1: instance 'piece': " "$BIN/tpict" $VIEW inst.rad; cd ..
+  grep -qF "files.oct: modifier in tree (plastic 'ball' at geom.rad:" swapped/err || fail "swapped recorded file: $(cat swapped/err)"
+  ;;
+stdin)
+  # Given no scene argument, as rpict: the octree on standard input, from a
+  # file or a pipe; the picture is the file argument's, byte for byte.
+  for prog in tpict capict apict; do
+    for oct in files.oct frozen.oct; do
+      # shellcheck disable=SC2086
+      "$BIN/$prog" $VIEW $oct > arg.hdr 2> err.txt || fail "$prog $oct: $(cat err.txt)"
+      # shellcheck disable=SC2086
+      "$BIN/$prog" $VIEW < $oct > in.hdr 2> err.txt || fail "$prog < $oct: $(cat err.txt)"
+      # shellcheck disable=SC2086
+      cat $oct | "$BIN/$prog" $VIEW > pipe.hdr 2> err.txt || fail "cat $oct | $prog: $(cat err.txt)"
+      [ -s arg.hdr ] || fail "$prog $oct wrote nothing"
+      # Byte for byte but for the time of the run (CAPDATE=, GMT=).
+      for f in arg in pipe; do sed -i '/^CAPDATE=/d;/^GMT=/d' $f.hdr; done
+      cmp -s arg.hdr in.hdr || fail "$prog < $oct differs from $prog $oct"
+      cmp -s arg.hdr pipe.hdr || fail "cat $oct | $prog differs from $prog $oct"
+    done
+    # shellcheck disable=SC2086
+    expect_fail_with 1 "$prog: standard input: not an octree" "$BIN/$prog" $VIEW < mat.rad
+    # shellcheck disable=SC2086
+    expect_fail_with 1 "$prog: standard input: not an octree (nothing to read)" "$BIN/$prog" $VIEW < /dev/null
+    head -c 300 files.oct > cut.oct
+    # shellcheck disable=SC2086
+    expect_fail_with 1 "$prog: standard input: truncated octree" "$BIN/$prog" $VIEW < cut.oct
+    # A terminal is not read from (script gives the program one).
+    if command -v script > /dev/null; then
+      script -qec "'$BIN/$prog' $VIEW > tty.out 2> tty.err; echo \$? > tty.rc" /dev/null < /dev/null > /dev/null 2>&1
+      [ "$(cat tty.rc 2>/dev/null)" = 1 ] || fail "$prog on a terminal exited $(cat tty.rc 2>/dev/null)"
+      grep -qF "standard input is a terminal" tty.err || fail "$prog on a terminal: $(cat tty.err)"
+      [ ! -s tty.out ] || fail "$prog on a terminal wrote a picture"
+    fi
+  done
+  ;;
 commands)
   # '!' arguments are commands whose output is scene text, as oconv takes
   # them: in-process xform, a shell command, and a command writing an octree.

@@ -113,7 +113,7 @@ errors)
   expect_fail_with 1 "command line error at '-x'" "$TPICT" -x abc room.rad
   expect_fail_with 1 "command line error at '-bvx'" "$TPICT" -bvx room.rad
   expect_fail_with 1 "option -pd not supported yet" "$TPICT" -pd .1 room.rad
-  expect_fail_with 1 "no scene files" "$TPICT" -vp 0 0 0
+  expect_fail_with 1 "standard input: not an octree" "$TPICT" -vp 0 0 0 < /dev/null
   expect_fail_with 2 "tpict: missing.rad: cannot open file: No such file or directory" "$TPICT" missing.rad
   printf 'void plastic p 0 0 4 1 1 1 0\n' > bad.rad
   expect_fail_with 1 "tpict: bad.rad:1: plastic 'p': expected 5 real arguments, got 4" "$TPICT" bad.rad

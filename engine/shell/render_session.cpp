@@ -8,10 +8,11 @@
 #include <cstdio>
 #include <optional>
 
-#include "engine/shell/octree_loader.h"
 #include "engine/shell/picture_output.h"
 #include "engine/shell/progress.h"
+#include "parser/octree_loader.h"
 #include "parser/scene_arguments.h"
+#include "rad/byte_io.h"
 #include "rad/error.h"
 #include "rad/program.h"
 #include "rad/raypath.h"
@@ -47,8 +48,6 @@ bool RenderSession::answerInfoRequest() const {
 }
 
 void RenderSession::prepare() {
-  if (cmd_.scene_files.empty())
-    throw rad::FormatError("no scene files given (usage: " + program_ + " [options] scene.rad ...)");
   const rad::ViewFrame frame = rad::setupView(cmd_.view);
   const rad::FittedResolution res = rad::fitResolution(
       frame.aspect(), cmd_.picture.pixel_aspect, cmd_.picture.x_max_pixels, cmd_.picture.y_max_pixels);
@@ -57,7 +56,19 @@ void RenderSession::prepare() {
   parser::ParseOptions scene_options;
   scene_options.commands.raypath = cmd_.raypath;
   // .rad files, '!' commands, or one octree (its cube and header kept, as rpict's).
-  parser::SceneInput input = parser::readSceneArguments(cmd_.scene_files, scene_options);
+  parser::SceneInput input;
+  if (!cmd_.scene_files.empty()) {
+    input = parser::readSceneArguments(cmd_.scene_files, scene_options);
+  } else {
+    // As rpict given no octree: one octree on standard input (a pipe or a
+    // file, `oconv x.rad | tpict ...`), never a terminal's typing.
+    if (isatty(STDIN_FILENO) != 0)
+      throw rad::FormatError("no scene given, and standard input is a terminal (usage: " + program_ +
+                             " [options] scene.rad ... or " + program_ + " [options] < scene.oct)");
+    const std::vector<std::uint8_t> bytes = rad::ByteInput::open("-").readRest();
+    input = parser::readOctreeStream(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                                     "standard input", scene_options);
+  }
   scene_ = std::make_unique<parser::Scene>(std::move(input.scene));
   octree_header_ = std::move(input.octree_header);
   std::optional<SceneCube> cube;
@@ -67,7 +78,10 @@ void RenderSession::prepare() {
   if (render.uncorrelated)
     render.seed = static_cast<std::uint64_t>(
         std::chrono::system_clock::now().time_since_epoch().count());
-  tracer_ = std::make_unique<Tracer>(*scene_, render, octreeLoader(cmd_.raypath, scene_options), cube);
+  tracer_ = std::make_unique<Tracer>(*scene_, render, 
+                                     [scene_options](const std::string& file, const parser::Place& where) {
+                                       return parser::loadInstanceOctree(file, where, scene_options);
+                                     }, cube);
   // Radiance's warning form; -w turns them off.
   if (cmd_.picture.warnings)
     for (const std::string& w : tracer_->warnings()) std::fprintf(stderr, "%s: warning - %s\n", program_.c_str(), w.c_str());
