@@ -1,12 +1,11 @@
 #include "octree/instance_transform.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 #include <string>
 #include <vector>
 
-#include "rad/options.h"
+#include "parser/transform_args.h"
 
 namespace octree {
 
@@ -18,78 +17,59 @@ Matrix4 identity() {
   return m;
 }
 
-double real(std::string_view w) { return std::strtod(std::string(w).c_str(), nullptr); }
-
-// Radiance's badarg for the words after an option: 'f' reals, 'i' integers.
-bool argsOk(std::span<const std::string_view> w, std::size_t first, std::string_view format) {
-  for (std::size_t k = 0; k < format.size(); ++k) {
-    if (first + k >= w.size()) return false;
-    const bool ok = format[k] == 'f' ? rad::isRadianceReal(w[first + k]) : rad::isRadianceInt(w[first + k]);
-    if (!ok) return false;
-  }
-  return true;
-}
-
-// One pass of Radiance's xf (inverse false) or invxf (inverse true): each
-// elementary matrix inverted and multiplied on the left for the inverse.
-// Returns how many words were used.
-std::size_t transformPass(std::span<const std::string_view> av, bool inverse, Matrix4& ret) {
-  ret = identity();
+// One pass of Radiance's xf (inverse false) or invxf (inverse true) over the
+// steps: each elementary matrix inverted and multiplied on the left for the
+// inverse.
+Matrix4 transformPass(const std::vector<parser::TransformStep>& steps, bool inverse) {
+  Matrix4 ret = identity();
   Matrix4 xfmat = identity();
   int icnt = 1;
   const auto flush = [&] {
     while (icnt-- > 0) ret = inverse ? multiply(xfmat, ret) : multiply(ret, xfmat);
   };
   const double sign = inverse ? -1.0 : 1.0;
-  std::size_t i = 0;
-  for (; i < av.size() && !av[i].empty() && av[i][0] == '-'; ++i) {
-    const std::string_view w = av[i];
+  for (const parser::TransformStep& step : steps) {
     Matrix4 m4 = identity();
-    const char opt = w.size() > 1 ? w[1] : 0;
-    const char axis = w.size() > 2 ? w[2] : 0;
-    if (opt == 't') {
-      if (w.size() != 2 || !argsOk(av, i + 1, "fff")) break;
-      for (int k = 0; k < 3; ++k) m4[3][k] = sign * real(av[++i]);
-    } else if (opt == 'r' && axis >= 'x' && axis <= 'z') {
-      if (w.size() != 3 || !argsOk(av, i + 1, "f")) break;
-      const double a = sign * ((std::numbers::pi / 180.0) * real(av[++i]));
-      const double c = std::cos(a), s = std::sin(a);
-      const int p = axis == 'x' ? 1 : axis == 'y' ? 2 : 0;  // the two axes that turn
-      const int q = axis == 'x' ? 2 : axis == 'y' ? 0 : 1;
-      m4[p][p] = m4[q][q] = c;
-      m4[p][q] = s;
-      m4[q][p] = -s;
-    } else if (opt == 's') {
-      if (w.size() != 2 || !argsOk(av, i + 1, "f")) break;
-      const double f = real(av[i + 1]);
-      if (f == 0.0) break;
-      ++i;
-      m4[0][0] = m4[1][1] = m4[2][2] = inverse ? 1.0 / f : f;
-    } else if (opt == 'm' && axis >= 'x' && axis <= 'z') {
-      if (w.size() != 3) break;
-      m4[axis - 'x'][axis - 'x'] = -1.0;
-    } else if (opt == 'i') {
-      if (w.size() != 2 || !argsOk(av, i + 1, "i")) break;
-      flush();
-      icnt = std::atoi(std::string(av[++i]).c_str());
-      xfmat = identity();
-      continue;
-    } else {
-      break;
+    switch (step.kind) {
+      case parser::TransformStep::Kind::kTranslate:
+        for (int k = 0; k < 3; ++k) m4[3][k] = sign * step.values[static_cast<std::size_t>(k)];
+        break;
+      case parser::TransformStep::Kind::kRotate: {
+        const double a = sign * ((std::numbers::pi / 180.0) * step.values[0]);
+        const double c = std::cos(a), s = std::sin(a);
+        const int p = (step.axis + 1) % 3;  // the two axes that turn
+        const int q = (step.axis + 2) % 3;
+        m4[p][p] = m4[q][q] = c;
+        m4[p][q] = s;
+        m4[q][p] = -s;
+        break;
+      }
+      case parser::TransformStep::Kind::kScale: {
+        const double f = step.values[0];
+        m4[0][0] = m4[1][1] = m4[2][2] = inverse ? 1.0 / f : f;
+        break;
+      }
+      case parser::TransformStep::Kind::kMirror:
+        m4[step.axis][step.axis] = -1.0;
+        break;
+      case parser::TransformStep::Kind::kRepeat:
+        flush();
+        icnt = step.count;
+        xfmat = identity();
+        continue;
     }
     xfmat = inverse ? multiply(m4, xfmat) : multiply(xfmat, m4);
   }
   flush();
-  return i;
+  return ret;
 }
 
 }  // namespace
 
 std::optional<InstanceTransform> instanceTransform(std::span<const std::string_view> words) {
-  InstanceTransform t;
-  transformPass(words, false, t.forward);
-  if (transformPass(words, true, t.inverse) != words.size()) return std::nullopt;
-  return t;
+  std::vector<parser::TransformStep> steps;
+  if (parser::parseTransformSteps(words, steps) != words.size()) return std::nullopt;
+  return InstanceTransform{transformPass(steps, false), transformPass(steps, true)};
 }
 
 }  // namespace octree

@@ -1,8 +1,9 @@
 #pragma once
 // The transform of an instance or mesh object (its strings after the file
 // name), forward and inverse, computed as Radiance's fullxf does, so that
-// the overlap test of an instance rounds as real oconv's. Our xform program
-// has its own parser (parser/xform.h) for the forward transform only.
+// the overlap test of an instance rounds as real oconv's. The words are read
+// by the parser's reader of transform arguments (parser/transform_args.h),
+// which xform shares.
 #include <optional>
 #include <span>
 #include <string_view>

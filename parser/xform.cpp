@@ -1,5 +1,6 @@
 #include "parser/xform.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "parser/error.h"
 #include "parser/lexer.h"
 #include "parser/reader.h"
+#include "parser/transform_args.h"
 #include "rad/raypath.h"
 
 namespace parser {
@@ -52,21 +54,8 @@ Matrix multiply(const Matrix& a, const Matrix& b) {
   return r;
 }
 
-// atof/atoi: leading number, garbage ignored, as xform's own conversions.
-double lenientReal(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
+// atoi: the leading number, garbage ignored, as xform's own conversion.
 int lenientInt(const std::string& s) { return std::atoi(s.c_str()); }
-
-// badarg(): the next words must be reals ('f') or integers ('i').
-bool argsOk(const std::vector<std::string>& args, std::size_t first, const char* format) {
-  for (std::size_t k = 0; format[k] != 0; ++k) {
-    if (first + k >= args.size()) return false;
-    std::string_view w = args[first + k];
-    while (!w.empty() && std::strchr(" \t\r\n", w.back())) w.remove_suffix(1);
-    while (!w.empty() && std::strchr(" \t\r\n", w.front())) w.remove_prefix(1);
-    if (format[k] == 'f' ? !isRealWord(w) : !isIntegerWord(w)) return false;
-  }
-  return true;
-}
 
 void appendG(std::string& out, const char* format, double v) {
   char buf[64];
@@ -536,7 +525,6 @@ std::size_t parseTransform(const std::vector<std::string>& av, std::size_t start
   Matrix xfmat = identity();
   double xfsca = 1.0;
   int icnt = 1;
-  std::size_t i = start;
   const auto flush = [&] {
     if (icnt > 1000) {
       // Huge repeat counts: powers by squaring instead of icnt products (the
@@ -559,49 +547,45 @@ std::size_t parseTransform(const std::vector<std::string>& av, std::size_t start
     }
   };
   constexpr double kDegree = std::numbers::pi / 180.0;
-  for (; i < av.size() && !av[i].empty() && av[i][0] == '-'; ++i) {
-    const std::string& w = av[i];
+  const std::vector<std::string_view> words(av.begin() + static_cast<std::ptrdiff_t>(std::min(start, av.size())),
+                                            av.end());
+  std::vector<TransformStep> steps;
+  const std::size_t used = parseTransformSteps(words, steps);
+  for (const TransformStep& step : steps) {
     Matrix m4 = identity();
-    const char opt = w.size() > 1 ? w[1] : 0;
-    const char axis = w.size() > 2 ? w[2] : 0;
-    const std::size_t len = w.size();
-    if (opt == 't') {
-      if (len != 2 || !argsOk(av, i + 1, "fff")) break;
-      for (int k = 0; k < 3; ++k) m4[3][k] = lenientReal(av[++i]);
-    } else if (opt == 'r' && axis >= 'x' && axis <= 'z') {
-      if (len != 3 || !argsOk(av, i + 1, "f")) break;
-      const double a = lenientReal(av[++i]) * kDegree;
-      const double c = std::cos(a), s = std::sin(a);
-      const int p = axis == 'x' ? 1 : axis == 'y' ? 2 : 0;  // the two axes that turn
-      const int q = axis == 'x' ? 2 : axis == 'y' ? 0 : 1;
-      m4[p][p] = m4[q][q] = c;
-      m4[p][q] = s;
-      m4[q][p] = -s;
-    } else if (opt == 's') {
-      if (len != 2 || !argsOk(av, i + 1, "f")) break;
-      const double f = lenientReal(av[i + 1]);
-      if (f == 0.0) break;  // a zero scale ends the transform
-      ++i;
-      xfsca *= f;
-      m4[0][0] = m4[1][1] = m4[2][2] = f;
-    } else if (opt == 'm' && axis >= 'x' && axis <= 'z') {
-      if (len != 3) break;
-      xfsca *= -1.0;
-      m4[axis - 'x'][axis - 'x'] = -1.0;
-    } else if (opt == 'i') {
-      if (len != 2 || !argsOk(av, i + 1, "i")) break;
-      flush();
-      icnt = lenientInt(av[++i]);
-      xfmat = identity();
-      xfsca = 1.0;
-      continue;
-    } else {
-      break;
+    switch (step.kind) {
+      case TransformStep::Kind::kTranslate:
+        for (std::size_t k = 0; k < 3; ++k) m4[3][k] = step.values[k];
+        break;
+      case TransformStep::Kind::kRotate: {
+        const double a = step.values[0] * kDegree;
+        const double c = std::cos(a), s = std::sin(a);
+        const int p = (step.axis + 1) % 3;  // the two axes that turn
+        const int q = (step.axis + 2) % 3;
+        m4[p][p] = m4[q][q] = c;
+        m4[p][q] = s;
+        m4[q][p] = -s;
+        break;
+      }
+      case TransformStep::Kind::kScale:
+        xfsca *= step.values[0];
+        m4[0][0] = m4[1][1] = m4[2][2] = step.values[0];
+        break;
+      case TransformStep::Kind::kMirror:
+        xfsca *= -1.0;
+        m4[step.axis][step.axis] = -1.0;
+        break;
+      case TransformStep::Kind::kRepeat:
+        flush();
+        icnt = step.count;
+        xfmat = identity();
+        xfsca = 1.0;
+        continue;
     }
     xfmat = multiply(xfmat, m4);
   }
   flush();
-  return i - start;
+  return used;
 }
 
 std::string xform(const std::vector<std::string>& argv, const std::function<const std::string&()>& read_stdin,
