@@ -60,7 +60,9 @@ class Builder {
         node.set.push_back(obj);
         continue;
       }
-      if (inc == Overlap::kIn || node.set.size() < limits_.set_limit || cube.size * 0.5 < limits_.min_size) {
+      const double smallest =
+          node.set.size() < kMaxSet || limits_.full_min_size < 0.0 ? limits_.min_size : limits_.full_min_size;
+      if (inc == Overlap::kIn || node.set.size() < limits_.set_limit || cube.size * 0.5 < smallest) {
         if (node.set.size() >= kMaxSet) {
           dropped.push_back(obj);
           continue;

@@ -64,6 +64,9 @@ class ObjectSet {
 struct BuildLimits {
   std::size_t set_limit = 6;  // oconv -n
   double min_size = 0.0;      // no octant smaller than this (see minCubeSize)
+  // A leaf holding kMaxSet objects may still split into octants down to this
+  // size (obj2mesh: min_size / 256); below 0, min_size (oconv).
+  double full_min_size = -1.0;
 };
 
 // oconv's smallest cube for a scene cube and -r resolution: size/resolution

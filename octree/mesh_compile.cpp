@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <span>
@@ -405,10 +406,79 @@ void checkMaterials(const MeshAssembly& mesh) {
   }
 }
 
+// tallyoctree(): empty and full leaves, and the objects of the full ones.
+void tally(const Node& node, MeshStatistics& s) {
+  if (node.isBranch()) {
+    for (const Node& kid : *node.kids) tally(kid, s);
+  } else if (node.set.empty()) {
+    ++s.empty_leaves;
+  } else {
+    ++s.full_leaves;
+    s.leaf_objects += static_cast<std::int64_t>(node.set.size());
+  }
+}
+
+MeshStatistics statisticsOf(const MeshAssembly& mesh, const Node& root) {
+  MeshStatistics s;
+  s.materials = mesh.materialCount();
+  s.patches = static_cast<std::int64_t>(mesh.patches().size());
+  for (const Patch& p : mesh.patches()) {
+    const auto n = static_cast<std::int64_t>(p.xyz.size());
+    s.vertices += n;
+    if (p.has_normals) {
+      s.normal_slots += n;
+      s.normals += std::count_if(p.normal.begin(), p.normal.end(), [](std::int32_t c) { return c != 0; });
+    }
+    if (p.has_uv) {
+      s.uv_slots += n;
+      s.uvs += std::count_if(p.uv.begin(), p.uv.end(), [](const auto& w) { return w[0] != 0; });
+    }
+    s.local_triangles += static_cast<std::int64_t>(p.local.size());
+    s.join1_triangles += static_cast<std::int64_t>(p.join1.size());
+    s.join2_triangles += static_cast<std::int64_t>(p.join2.size());
+  }
+  tally(root, s);
+  return s;
+}
+
+std::string printed(const char* format, auto... values) {
+  const int n = std::snprintf(nullptr, 0, format, values...);
+  std::string out(static_cast<std::size_t>(n) + 1, '\0');
+  std::snprintf(out.data(), out.size(), format, values...);
+  out.resize(static_cast<std::size_t>(n));
+  return out;
+}
+
 }  // namespace
 
+std::string formatMeshStatistics(const MeshStatistics& s) {
+  // sizeof MESHPATCH, uint32, int32, struct PTri, PJoin1, PJoin2 (mesh.h,
+  // x86-64): the real program's estimate of the patches' memory.
+  constexpr std::uint64_t kPatch = 72, kWord = 4, kTri = 3, kJoin1 = 8, kJoin2 = 12;
+  const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v); };
+  const std::uint64_t bytes = u(s.patches) * kPatch + u(s.vertices) * 3 * kWord + u(s.normal_slots) * kWord +
+                              u(s.uv_slots) * 2 * kWord + u(s.local_triangles) * kTri +
+                              u(s.join1_triangles) * kJoin1 + u(s.join2_triangles) * kJoin2;
+  const std::int64_t triangles = s.local_triangles + s.join1_triangles + s.join2_triangles;
+  const std::int64_t leaves = s.full_leaves + s.empty_leaves;
+  // Radiance counts in int and divides in double; 0/0 prints as it does there.
+  const auto d = [](std::int64_t v) { return static_cast<double>(static_cast<int>(v)); };
+  std::string out = "Mesh statistics:\n";
+  out += printed("\t%ld materials\n", static_cast<long>(s.materials));
+  out += printed("\t%d patches (%.2f MBytes)\n", static_cast<int>(s.patches),
+                 static_cast<double>(bytes) / (1024. * 1024.));
+  out += printed("\t%d vertices (%.1f%% w/ normals, %.1f%% w/ uv)\n", static_cast<int>(s.vertices),
+                 100. * d(s.normals) / d(s.vertices), 100. * d(s.uvs) / d(s.vertices));
+  out += printed("\t%d triangles (%.1f%% local, %.1f%% joiner)\n", static_cast<int>(triangles),
+                 100. * d(s.local_triangles) / d(triangles), 100. * d(s.join1_triangles) / d(triangles));
+  out += printed("\t%d leaves in octree (%.1f%% empty, %.2f avg. set size)\n", static_cast<int>(leaves),
+                 100. * d(s.empty_leaves) / d(leaves), d(s.leaf_objects) / d(s.full_leaves));
+  return out;
+}
+
 std::string compileMesh(const Wavefront& model, const std::string& name, const parser::Scene& materials,
-                        const MeshCompileOptions& options, std::vector<std::string>& warnings) {
+                        const MeshCompileOptions& options, std::vector<std::string>& warnings,
+                        MeshStatistics* statistics) {
   Converter conv(model, name, materials, warnings);
   conv.run();
   if (conv.triangles.empty()) throw rad::FormatError("no polygons in mesh");
@@ -458,6 +528,8 @@ std::string compileMesh(const Wavefront& model, const std::string& name, const p
   BuildLimits limits;
   limits.set_limit = static_cast<std::size_t>(std::max(options.set_limit, 0));
   limits.min_size = minCubeSize(cube.size, options.resolution);
+  // obj2mesh lets a full leaf split further than oconv does (add2full()).
+  limits.full_min_size = limits.min_size / 256.0;
   addObjects(root, cube, order, shapes, limits, dropped);
   if (!dropped.empty())
     throw rad::FormatError("set overflow in addobject (t" + std::to_string(materials.objects().size() + dropped[0]) + ")");
@@ -468,6 +540,7 @@ std::string compileMesh(const Wavefront& model, const std::string& name, const p
   std::vector<std::int64_t> ids(conv.triangles.size(), -1);
   convert(root, ids, conv.triangles, mesh);
   checkMaterials(mesh);
+  if (statistics) *statistics = statisticsOf(mesh, root);
 
   // The modifiers the triangles use, and all before them.
   std::vector<StoredObject> stored;
@@ -477,8 +550,9 @@ std::string compileMesh(const Wavefront& model, const std::string& name, const p
     if (!parser::isModifier(o.type))
       throw rad::FormatError("non-modifier in mesh (" + std::string(parser::typeName(o.type)) + " \"" +
                              std::string(o.name) + "\")");
-    if (o.type == parser::Type::alias)
-      throw rad::FormatError("alias '" + std::string(o.name) + "' among the mesh's materials is not supported");
+    // Aliases are stored as Radiance holds them in memory (a pass-through
+    // one with its target as modifier, else its target's name), as
+    // writescene() writes them.
     stored.push_back(StoredObject{o.type, o.modifier, o.name, o.strings, o.reals});
   }
 

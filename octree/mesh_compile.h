@@ -22,6 +22,29 @@ struct MeshCompileOptions {
   std::string command_line;
 };
 
+// What obj2mesh -v reports (Radiance's printmeshstats()), counted on the
+// mesh as written.
+struct MeshStatistics {
+  std::int64_t materials = 0;
+  std::int64_t patches = 0;
+  std::int64_t vertices = 0;
+  std::int64_t normals = 0;          // vertices with a (non-zero) normal code
+  std::int64_t normal_slots = 0;     // vertices of patches that store normals
+  std::int64_t uvs = 0;              // vertices whose encoded u is not 0 (Radiance's test)
+  std::int64_t uv_slots = 0;         // vertices of patches that store (u,v)
+  std::int64_t local_triangles = 0;
+  std::int64_t join1_triangles = 0;  // one vertex in another patch
+  std::int64_t join2_triangles = 0;  // two vertices in other patches
+  std::int64_t empty_leaves = 0;
+  std::int64_t full_leaves = 0;
+  std::int64_t leaf_objects = 0;     // the full leaves' set sizes summed
+};
+
+// printmeshstats()'s text, "Mesh statistics:\n" and five indented lines;
+// the memory estimate uses the sizes of Radiance's structures on a 64-bit
+// build, as the real program prints them.
+std::string formatMeshStatistics(const MeshStatistics& stats);
+
 // Compiles `model` (read from `name`) with the modifiers of `materials` (the
 // -a/-l files; their objects are stored up to the last one a triangle uses).
 // Returns the file's bytes; `warnings` gets obj2mesh's warnings ("degenerate
@@ -30,6 +53,7 @@ struct MeshCompileOptions {
 // without a line for a mesh obj2mesh refuses (no polygons, a triangle
 // without a material when there are materials, a stored non-modifier).
 std::string compileMesh(const Wavefront& model, const std::string& name, const parser::Scene& materials,
-                        const MeshCompileOptions& options, std::vector<std::string>& warnings);
+                        const MeshCompileOptions& options, std::vector<std::string>& warnings,
+                        MeshStatistics* statistics = nullptr);
 
 }  // namespace octree

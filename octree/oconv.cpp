@@ -140,6 +140,9 @@ OconvOutput runOconv(const OconvOptions& opt, const parser::CommandContext& comm
   std::iota(ids.begin(), ids.end(), first_new);
   std::vector<std::uint32_t> dropped;
   addObjects(root, cube, ids, shapes, {static_cast<std::size_t>(std::max(opt.set_limit, 0)), min_size}, dropped);
+  // Real oconv adds the objects one by one and warns as each is dropped:
+  // object by object, each in the tree's order (ours come octant by octant).
+  std::stable_sort(dropped.begin(), dropped.end());
   for (std::uint32_t o : dropped)
     out.warnings.push_back(scene.location(objs[o]) + ": set overflow in add2full (" + std::string(objs[o].name) + ")");
   combine(root);

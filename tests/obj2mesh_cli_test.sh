@@ -9,13 +9,28 @@ WORK=$(mktemp -d "${TMPDIR:-/tmp}/capict_obj2mesh.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
 FAILS=0
 fail() { echo "FAIL: $*"; FAILS=$((FAILS + 1)); }
-cp "$DATA"/*.obj "$DATA"/mats.rad "$WORK"/ && cd "$WORK" || exit 2
+cp "$DATA"/*.obj "$DATA"/mats.rad "$DATA"/alias_mats.rad "$WORK"/ && cd "$WORK" || exit 2
 
 for m in smooth flat tex torus soup; do
   "$O2M" -a mats.rad "$m.obj" "$m.rtm" 2> err || fail "$m: exit $?: $(cat err)"
   cmp -s "$m.rtm" "$DATA/$m.rtm" || fail "$m.rtm differs from real obj2mesh's"
   [ -s err ] && fail "$m: warnings: $(cat err)"
 done
+# -v: real obj2mesh's statistics on stderr, byte for byte, after the mesh.
+for m in smooth flat tex torus soup; do
+  "$O2M" -v -a mats.rad "$m.obj" v.rtm 2> stats || fail "$m -v: exit $?: $(cat stats)"
+  cmp -s stats "$DATA/real_stats_$m.txt" || fail "$m -v: statistics differ: $(cat stats)"
+done
+# Aliases among the materials (plain, of aliases, with a modifier of their
+# own) are stored as real obj2mesh stores them.
+"$O2M" -v -a alias_mats.rad alias.obj alias.rtm 2> stats || fail "aliases: exit $?: $(cat stats)"
+cmp -s alias.rtm "$DATA/alias.rtm" || fail "alias.rtm differs from real obj2mesh's"
+cmp -s stats "$DATA/real_stats_alias.txt" || fail "aliases -v: statistics differ: $(cat stats)"
+# More than 511 triangles in a leaf at the smallest size (-r 1): split
+# further, to 1/256 of it, as real obj2mesh does.
+"$O2M" -v -r 1 scatter.obj scatter.rtm 2> stats || fail "-r 1: exit $?: $(cat stats)"
+cmp -s scatter.rtm "$DATA/scatter_r1.rtm" || fail "scatter.rtm (-r 1) differs from real obj2mesh's"
+cmp -s stats "$DATA/real_stats_scatter_r1.txt" || fail "-r 1 -v: statistics differ: $(cat stats)"
 # Standard input to standard output: the same mesh, the header without files.
 "$O2M" -a mats.rad < tex.obj > stdin.rtm || fail "stdin: exit $?"
 head -2 stdin.rtm | tail -1 | grep -qx 'obj2mesh -a mats.rad' || fail "stdin: header line $(head -2 stdin.rtm | tail -1)"

@@ -35,6 +35,22 @@ same real_room_n1_r64.oct -n 1 -r 64 room.rad
 same real_meshes.oct meshes.rad
 same real_meshes_f.oct -f meshes.rad
 same real_meshes_n3_r256.oct -n 3 -r 256 meshes.rad
+# More than 511 objects in a leaf at the smallest size: the same octree as
+# real oconv's, and a "set overflow" warning for each object left out of
+# each leaf, in real oconv's order (ours name the object's place too).
+same real_overflow_r1.oct -r 1 overflow.rad
+same real_crowd_r8.oct -r 8 crowd.rad
+same real_crowd_f_r8.oct -f -r 8 crowd.rad
+for c in overflow_r1 crowd_r8; do
+  scene=${c%_r*} r=${c##*_r}
+  (cd "$data" && RAYPATH=. "$oconv" -r "$r" "$scene.rad") 2> "$dir/err" > /dev/null || fail "$c: status $?"
+  sed 's/^oconv: warning - set overflow in add2full (\(.*\))$/\1/' "$data/real_${c}_warnings.txt" > "$dir/want"
+  sed -n 's/^oconv: warning: [^ ]*: set overflow in add2full (\(.*\))$/\1/p' "$dir/err" > "$dir/got"
+  [ -s "$dir/want" ] && cmp -s "$dir/want" "$dir/got" || fail "$c: set overflow warnings differ from real oconv's: $(head -3 "$dir/err")"
+  [ "$(wc -l < "$dir/err")" = "$(wc -l < "$data/real_${c}_warnings.txt")" ] || fail "$c: other warnings: $(grep -v overflow "$dir/err" | head -3)"
+  (cd "$data" && RAYPATH=. "$oconv" -w -r "$r" "$scene.rad") 2> "$dir/err" > /dev/null
+  [ -s "$dir/err" ] && fail "$c: -w: $(head -1 "$dir/err")"
+done
 # -i: objects added to an octree (its files re-read, or its frozen objects).
 same real_i_add.oct -i real_room.oct add.rad
 same real_i_frozen_add.oct -i real_room_f.oct add.rad

@@ -75,9 +75,17 @@ int main(int argc, char** argv) {
       return 0;
     };
     parser.add(std::move(w));
+    bool verbose = false;
+    rad::OptionEntry v;
+    v.name = "-v";
+    v.apply = [&](std::span<const std::string>) {
+      verbose = true;
+      return 0;
+    };
+    parser.add(std::move(v));
     const rad::ParsedCommandLine cl = parser.parse(args, rad::environmentLookup(environ));
     if (cl.request != rad::ParsedCommandLine::Request::kRun) {
-      std::fputs("usage: obj2mesh [-a matfile][-l matlib][-n objlim][-r maxres][-w] [input.obj [output.rtm]]\n", stderr);
+      std::fputs("usage: obj2mesh [-a matfile][-l matlib][-n objlim][-r maxres][-w][-v] [input.obj [output.rtm]]\n", stderr);
       return rad::kExitBadInput;
     }
     if (cl.operands.size() > 2) throw rad::FormatError("too many file arguments");
@@ -89,7 +97,8 @@ int main(int argc, char** argv) {
     const std::string name = input == "-" ? "<stdin>" : input;
     const octree::Wavefront model = octree::readWavefront(readAll(input), name);
     std::vector<std::string> warnings;
-    const std::string mesh = octree::compileMesh(model, name, materials, opt, warnings);
+    octree::MeshStatistics statistics;
+    const std::string mesh = octree::compileMesh(model, name, materials, opt, warnings, &statistics);
     if (!no_warnings)
       for (const std::string& m : warnings) std::fprintf(stderr, "obj2mesh: warning: %s\n", m.c_str());
     if (cl.operands.size() == 2) {
@@ -97,6 +106,8 @@ int main(int argc, char** argv) {
     } else {
       std::fwrite(mesh.data(), 1, mesh.size(), stdout);
     }
+    // As the real one: after the mesh is written, on stderr.
+    if (verbose) std::fputs(octree::formatMeshStatistics(statistics).c_str(), stderr);
     return 0;
   });
 }

@@ -8,6 +8,11 @@ set -euo pipefail
 cd "$(dirname "$0")"
 build=${1:-../../../build}
 for m in smooth flat tex torus soup; do obj2mesh -a mats.rad "$m.obj" "$m.rtm"; done
+# obj2mesh -v's statistics (stderr), aliases among the materials, and a leaf
+# of more than 511 triangles at the smallest cube size (-r 1).
+for m in smooth flat tex torus soup; do obj2mesh -v -a mats.rad "$m.obj" /dev/null 2> "real_stats_$m.txt"; done
+obj2mesh -v -a alias_mats.rad alias.obj alias.rtm 2> real_stats_alias.txt
+obj2mesh -v -r 1 scatter.obj scatter_r1.rtm 2> real_stats_scatter_r1.txt
 view="-vp 2 -.6 1.9 -vd 0 1 -.4 -vh 70 -vv 60 -x 200 -y 200"
 render="-ab 0 -av .02 .02 .02 -ps 1 -pj 0 -dj 0"
 for scene in $(cat scenes.txt); do
