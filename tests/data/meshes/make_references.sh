@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 build=${1:-../../../build}
-for m in smooth flat tex torus soup; do obj2mesh -a mats.rad "$m.obj" "$m.rtm"; done
+for m in smooth flat tex torus soup farface; do obj2mesh -a mats.rad "$m.obj" "$m.rtm"; done
 # obj2mesh -v's statistics (stderr), aliases among the materials, and a leaf
 # of more than 511 triangles at the smallest cube size (-r 1).
 for m in smooth flat tex torus soup; do obj2mesh -v -a mats.rad "$m.obj" /dev/null 2> "real_stats_$m.txt"; done
