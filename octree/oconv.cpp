@@ -121,11 +121,12 @@ OconvOutput runOconv(const OconvOptions& opt, const parser::CommandContext& comm
   const CubeLookup cubes = fileCubes(commands);
   ctx.instance_cube = cubes.instance;
   ctx.mesh_cube = cubes.mesh;
-  SceneShapes shapes(stored, ctx);
+  const auto object_count = static_cast<std::uint32_t>(stored.size());
+  SceneShapes shapes(std::move(stored), ctx);
 
   // Only the new objects' bounds count (with -i the cube is the octree's).
   Box box;
-  for (std::uint32_t i = first_new; i < stored.size(); ++i) shapes.addBounds(i, box);
+  for (std::uint32_t i = first_new; i < object_count; ++i) shapes.addBounds(i, box);
   if (cube.size == 0.0) {
     cube = cubeAround(box);
   } else {
@@ -136,7 +137,7 @@ OconvOutput runOconv(const OconvOptions& opt, const parser::CommandContext& comm
   const double min_size = minCubeSize(cube.size, opt.resolution);
   shapes.setMinCube(min_size);
 
-  std::vector<std::uint32_t> ids(stored.size() - first_new);
+  std::vector<std::uint32_t> ids(object_count - first_new);
   std::iota(ids.begin(), ids.end(), first_new);
   std::vector<std::uint32_t> dropped;
   addObjects(root, cube, ids, shapes, {static_cast<std::size_t>(std::max(opt.set_limit, 0)), min_size}, dropped);
@@ -149,7 +150,7 @@ OconvOutput runOconv(const OconvOptions& opt, const parser::CommandContext& comm
   OctreeContents contents;
   contents.cube = cube;
   contents.files = files;
-  contents.object_count = static_cast<std::uint32_t>(stored.size());
+  contents.object_count = object_count;
   contents.root = &root;
   contents.objects = shapes.objects();
   contents.frozen = frozen;

@@ -1,5 +1,6 @@
 #include "octree/scene_shapes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -37,8 +38,9 @@ void addCircle(const Vec3& center, const Vec3& normal, double rad, Box& box) {
 
 SceneShapes::~SceneShapes() = default;
 
-SceneShapes::SceneShapes(std::span<const StoredObject> objects, const ShapeContext& ctx)
-    : objects_(objects.begin(), objects.end()), refs_(objects.size()) {
+SceneShapes::SceneShapes(std::vector<StoredObject> objects_in, const ShapeContext& ctx)
+    : objects_(std::move(objects_in)), refs_(objects_.size()) {
+  const std::span<const StoredObject> objects = objects_;
   std::vector<std::string> notes;
   std::vector<std::uint32_t> face_objects;
   std::vector<std::pair<std::uint32_t, std::vector<std::string>>> other_notes;
@@ -127,23 +129,29 @@ SceneShapes::SceneShapes(std::span<const StoredObject> objects, const ShapeConte
     notes.clear();
   }
   faces_.resize(face_objects.size());
-  std::vector<std::vector<std::string>> face_notes(face_objects.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, face_objects.size(), 4096), [&](const auto& range) {
-    for (std::size_t f = range.begin(); f != range.end(); ++f)
-      faces_[f] = makeFace(objects_[face_objects[f]].reals, face_notes[f]);
+  // Faces with warnings are few: each block of faces keeps its own (face,
+  // notes) list, so that no list per face is made.
+  constexpr std::size_t kFaceBlock = 4096;
+  std::vector<std::vector<std::pair<std::uint32_t, std::vector<std::string>>>> face_notes(
+      (face_objects.size() + kFaceBlock - 1) / kFaceBlock);
+  tbb::parallel_for(std::size_t{0}, face_notes.size(), [&](std::size_t block) {
+    std::vector<std::string> face_note;
+    const std::size_t end = std::min(face_objects.size(), (block + 1) * kFaceBlock);
+    for (std::size_t f = block * kFaceBlock; f < end; ++f) {
+      faces_[f] = makeFace(objects_[face_objects[f]].reals, face_note);
+      if (!face_note.empty()) face_notes[block].emplace_back(face_objects[f], std::move(face_note));
+      face_note.clear();
+    }
   });
   // The warnings in object order, as oconv gives them.
-  auto other = other_notes.begin();
-  for (std::uint32_t i = 0; i < objects_.size(); ++i) {
-    if (refs_[i].kind == Kind::kFace) {
-      notes = std::move(face_notes[refs_[i].index]);
-    } else if (other != other_notes.end() && other->first == i) {
-      notes = std::move(other->second);
-      ++other;
-    } else {
-      continue;
-    }
-    if (!notes.empty()) warn(i);
+  if (!ctx.warnings) return;
+  for (auto& block : face_notes)
+    for (auto& n : block) other_notes.push_back(std::move(n));
+  std::stable_sort(other_notes.begin(), other_notes.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [i, n] : other_notes) {
+    notes = std::move(n);
+    warn(i);
   }
 }
 

@@ -40,7 +40,11 @@ class SceneShapes final : public ObjectSet {
   // are (oconv -i: earlier objects, whose bounds no longer count) but are
   // prepared too, as they may be re-added when a leaf splits. Throws
   // parser::SceneError for an instance or mesh with a bad transform.
-  SceneShapes(std::span<const StoredObject> objects, const ShapeContext& context);
+  SceneShapes(std::span<const StoredObject> objects, const ShapeContext& context)
+      : SceneShapes(std::vector<StoredObject>(objects.begin(), objects.end()), context) {}
+  // The same, taking the objects' vector rather than copying it (a large
+  // scene's is tens of megabytes).
+  SceneShapes(std::vector<StoredObject> objects, const ShapeContext& context);
   ~SceneShapes() override;
 
   Overlap overlap(std::uint32_t object, const Cube& cube) const override;
