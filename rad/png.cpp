@@ -67,24 +67,30 @@ std::vector<uint8_t> toSrgb8(const Picture& pic, double multiplier) {
   return out;
 }
 
-std::vector<uint8_t> encodePng(const Picture& pic, double multiplier) {
-  if (pic.width <= 0 || pic.height <= 0) throw FormatError("PNG output: empty picture");
-  const std::vector<uint8_t> rgb = toSrgb8(pic, multiplier);
+std::vector<uint8_t> encodePng(const Rgb8Image& rgb) {
+  if (rgb.width <= 0 || rgb.height <= 0) throw FormatError("PNG output: empty picture");
+  if (rgb.rgb.size() != static_cast<size_t>(rgb.width) * rgb.height * 3)
+    throw FormatError("PNG output: pixel buffer does not match the size");
   // libpng's simplified API: no setjmp/longjmp across our C++ frames, and it
   // writes the sRGB chunk for 8-bit data.
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
-  image.width = static_cast<png_uint_32>(pic.width);
-  image.height = static_cast<png_uint_32>(pic.height);
+  image.width = static_cast<png_uint_32>(rgb.width);
+  image.height = static_cast<png_uint_32>(rgb.height);
   image.format = PNG_FORMAT_RGB;
   png_alloc_size_t size = 0;
-  if (!png_image_write_to_memory(&image, nullptr, &size, 0, rgb.data(), 0, nullptr))
+  if (!png_image_write_to_memory(&image, nullptr, &size, 0, rgb.rgb.data(), 0, nullptr))
     throw FormatError(std::string("PNG output: ") + image.message);
   std::vector<uint8_t> out(size);
-  if (!png_image_write_to_memory(&image, out.data(), &size, 0, rgb.data(), 0, nullptr))
+  if (!png_image_write_to_memory(&image, out.data(), &size, 0, rgb.rgb.data(), 0, nullptr))
     throw FormatError(std::string("PNG output: ") + image.message);
   out.resize(size);
   return out;
+}
+
+std::vector<uint8_t> encodePng(const Picture& pic, double multiplier) {
+  if (pic.width <= 0 || pic.height <= 0) throw FormatError("PNG output: empty picture");
+  return encodePng(Rgb8Image{pic.width, pic.height, toSrgb8(pic, multiplier)});
 }
 
 Rgb8Image decodePng(const std::vector<uint8_t>& bytes, const std::string& name) {

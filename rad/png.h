@@ -39,12 +39,19 @@ std::vector<uint8_t> toSrgb8(const Picture& pic, double multiplier);
 // Throws FormatError if libpng fails.
 std::vector<uint8_t> encodePng(const Picture& pic, double multiplier);
 
-// Decodes an 8-bit RGB PNG (any PNG libpng reads, converted to 8-bit RGB), for
-// checking what was written. Throws FormatError naming `name`.
+// 8-bit sRGB pixels, as a PNG holds them.
 struct Rgb8Image {
   int width = 0, height = 0;
   std::vector<uint8_t> rgb;  // width*height*3, row 0 at the top
 };
+
+// A PNG file (8-bit RGB, sRGB chunk) of already encoded pixels, in memory
+// (what a picture made of several, such as capict_sheet's, is written with).
+// Throws FormatError for an empty image, a wrong buffer size or if libpng fails.
+std::vector<uint8_t> encodePng(const Rgb8Image& image);
+
+// Decodes an 8-bit RGB PNG (any PNG libpng reads, converted to 8-bit RGB), for
+// checking what was written. Throws FormatError naming `name`.
 Rgb8Image decodePng(const std::vector<uint8_t>& bytes, const std::string& name);
 
 }  // namespace rad

@@ -95,5 +95,17 @@ TEST(Png, CorruptPngThrows) {
   EXPECT_THROW(encodePng(flat(0, 0, Color{}), 1.0), FormatError);
 }
 
+TEST(Png, EncodesReadyPixels) {
+  Rgb8Image image{3, 2, {}};
+  for (int i = 0; i < 18; ++i) image.rgb.push_back(static_cast<uint8_t>(i * 14));
+  const Rgb8Image back = decodePng(encodePng(image), "mem");
+  EXPECT_EQ(back.width, 3);
+  EXPECT_EQ(back.height, 2);
+  EXPECT_EQ(back.rgb, image.rgb);
+  image.rgb.pop_back();
+  EXPECT_THROW(encodePng(image), FormatError);
+  EXPECT_THROW(encodePng(Rgb8Image{}), FormatError);
+}
+
 }  // namespace
 }  // namespace rad

@@ -3,8 +3,11 @@
 //  - on a scene with no breakable material it gives apict's picture;
 //  - its buffers are valid pictures that sum to the composite (exactly in the
 //    float EXR, to RGBE precision in the .hdr files);
-//  - the same picture whatever the thread count.
+//  - the same picture whatever the thread count;
+//  - capict_sheet makes its contact sheet from the EXR, and refuses what is
+//    not capict's EXR.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,11 +15,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "engine/shading/components.h"
+#include "rad/component_sheet.h"
+#include "rad/error.h"
 #include "rad/exr.h"
 #include "rad/picture.h"
+#include "rad/png.h"
 
 namespace {
 
@@ -395,6 +402,104 @@ TEST_F(Capict, HelpAndDefaultsFollowTheComponentTable) {
     EXPECT_NE(help.find(std::string("  ") + option + " "), std::string::npos) << option << " not in --help";
   }
   for (const char* name : kBuffers) EXPECT_NE(help.find(name), std::string::npos) << name;
+}
+
+// The light layers: each breakable buffer's incoming light, of which its
+// radiance is a share (the material's coefficient, at most 1 in this scene).
+TEST_F(Capict, ExrHasEachComponentsLight) {
+  render("capict", "-av .1 .1 .1 -oe all.exr");
+  const std::string exr = (dir_ / "all.exr").string();
+  for (const engine::ComponentId id : engine::kBreakableComponents) {
+    const std::string name(engine::componentName(id));
+    const rad::ExrImage radiance = rad::readExrFile(exr, name);
+    const rad::ExrImage light = rad::readExrFile(exr, "light." + name);
+    size_t lit = 0;
+    for (size_t i = 0; i < light.pixels.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        const float r = radiance.pixels[i][k], l = light.pixels[i][k];
+        ASSERT_GE(l, 0.f) << name << " " << i;
+        ASSERT_LE(r, l * 1.0001f + 1e-7f) << name << " " << i;
+        if (r > 0) {
+          ASSERT_GT(l, 0.f) << name << " " << i;
+        }
+        lit += k == 1 && r > 0;
+      }
+    EXPECT_GT(lit, 0u) << name;
+  }
+  EXPECT_THROW(rad::readExrFile(exr, "light.direct"), rad::FormatError);
+}
+
+std::vector<uint8_t> readBytes(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::vector<uint8_t>(std::istreambuf_iterator<char>(f), {});
+}
+
+class CapictSheet : public Capict {
+ protected:
+  // Runs capict_sheet in the scratch folder; returns its exit status and
+  // puts its standard error in `err`.
+  int sheet(const std::string& args, std::string& err) {
+    const fs::path log = dir_ / "sheet.err";
+    const std::string cmd = "cd '" + dir_.string() + "' && '" + std::string(SHEET_BIN) + "/capict_sheet' " + args +
+                            " 2> '" + log.string() + "'";
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(log);
+    err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+};
+
+TEST_F(CapictSheet, ShowsWhatCapictDid) {
+  const rad::Picture picture = render("capict", "-av .1 .1 .1 -oe all.exr");
+  std::string err;
+  ASSERT_EQ(sheet("all.exr sheet.png", err), 0) << err;
+  EXPECT_EQ(err, "");
+  // The PNG is the library's sheet of the EXR, pixel for pixel.
+  const rad::Rgb8Image png = rad::decodePng(readBytes(dir_ / "sheet.png"), "sheet.png");
+  const rad::Sheet expected =
+      rad::makeComponentSheet(rad::decodeCapictExr(readBytes(dir_ / "all.exr"), "all.exr"));
+  EXPECT_EQ(png.width, expected.canvas.width);
+  EXPECT_EQ(png.height, expected.canvas.height);
+  EXPECT_TRUE(png.rgb == expected.canvas.rgb);
+  // Every component is in this scene: the composite, and a light and a
+  // sample map for each of the five buffers, at the picture's size.
+  EXPECT_TRUE(expected.absent.empty());
+  ASSERT_EQ(expected.tiles.size(), 12u);
+  for (const rad::SheetTile& t : expected.tiles) {
+    EXPECT_EQ(t.width, picture.width);
+    EXPECT_EQ(t.height, picture.height);
+    if (t.kind == rad::SheetTile::Kind::kSamples) {
+      EXPECT_GT(t.traced_fraction, 0.0) << t.buffer;
+      EXPECT_LT(t.traced_fraction, 1.0) << t.buffer;
+    }
+  }
+  for (const char* b : kBuffers)
+    EXPECT_EQ(std::count_if(expected.tiles.begin(), expected.tiles.end(),
+                            [&](const rad::SheetTile& t) { return t.buffer == b; }),
+              2)
+        << b;
+  // -w reduces the tiles.
+  ASSERT_EQ(sheet("-w 30 all.exr small.png", err), 0) << err;
+  const rad::Rgb8Image small = rad::decodePng(readBytes(dir_ / "small.png"), "small.png");
+  EXPECT_LT(small.height, png.height);
+}
+
+TEST_F(CapictSheet, BadInputFailsWithoutOutput) {
+  const rad::Picture picture = render("capict", "-oc parts");
+  rad::LargeBuffer<rad::Color> plain(picture.pixels.begin(), picture.pixels.end());
+  rad::writeExrFile((dir_ / "plain.exr").string(), picture.width, picture.height, {{"", plain}});
+  std::string err;
+  EXPECT_EQ(sheet("parts_direct.hdr out.png", err), 1);
+  EXPECT_NE(err.find("capict_sheet: parts_direct.hdr: not a readable OpenEXR file"), std::string::npos) << err;
+  EXPECT_EQ(sheet("plain.exr out.png", err), 1);
+  EXPECT_NE(err.find("capict_sheet: plain.exr: no samples.NAME channels"), std::string::npos) << err;
+  EXPECT_EQ(sheet("missing.exr out.png", err), 2);
+  EXPECT_NE(err.find("missing.exr"), std::string::npos) << err;
+  EXPECT_EQ(sheet("plain.exr", err), 1);
+  EXPECT_NE(err.find("needs an input EXR and an output PNG"), std::string::npos) << err;
+  EXPECT_EQ(sheet("-w 0 plain.exr out.png", err), 1);
+  EXPECT_NE(err.find("-w needs a whole number"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "out.png"));
 }
 
 }  // namespace

@@ -77,7 +77,8 @@ std::string usage() {
       "                  standard deviations of their Monte Carlo noise (-aa 0's\n"
       "                  ambient estimates); 0 (default) off. Try -pn 3 at -aa 0.\n"
       "  -oc prefix      write each buffer as prefix_NAME.hdr (they sum to the composite)\n"
-      "  -oe file.exr    write one EXR: composite, one layer per buffer, samples.NAME maps\n"
+      "  -oe file.exr    write one EXR: composite, one layer per buffer, light.NAME (a\n"
+      "                  breakable buffer's light before the material), samples.NAME maps\n"
       "  -om prefix      write sample maps prefix_NAME_samples.hdr (1 traced, 0 interpolated)\n"
       "Buffers:";
   for (int b = 0; b < engine::kBufferCount; ++b)
@@ -94,6 +95,7 @@ void render(engine::RenderSession& session, CapictOptions& opts) {
   const engine::PictureOptions& pic = session.command().picture;
   const engine::ImageSetup& image = session.image();
   opts.sampling.keep_buffers = !opts.components_prefix.empty() || !opts.exr_path.empty();
+  opts.sampling.keep_light = !opts.exr_path.empty();
   const engine::ComponentBuffers buffers = engine::sampleComponents(session.tracer(), image, opts.sampling);
   if (pic.report_interval_s > 0) {
     // With -t, where the time went: what bench figures and -ps/-pt tuning need.
@@ -131,6 +133,12 @@ void render(engine::RenderSession& session, CapictOptions& opts) {
     std::vector<rad::ExrLayer> layers{{"", buffers.composite}};
     for (int b = 0; b < engine::kBufferCount; ++b)
       layers.push_back({std::string(engine::bufferName(static_cast<engine::BufferId>(b))), buffers.radiance[b]});
+    // Each breakable component's light before the material (what its pass
+    // interpolated), as the paper's Fig. 4 shows it.
+    for (int b = 0; b < engine::kBufferCount; ++b)
+      if (!buffers.light[b].empty())
+        layers.push_back({"light." + std::string(engine::bufferName(static_cast<engine::BufferId>(b))),
+                          buffers.light[b]});
     std::vector<std::vector<float>> maps(engine::kBufferCount);
     std::vector<std::string> names(engine::kBufferCount);
     std::vector<rad::ExrChannel> channels;

@@ -218,6 +218,7 @@ ComponentBuffers sampleComponents(const ComponentTracer& tracer, const ImageSetu
     pass_start = Clock::now();
     if (options.keep_buffers) out.radiance[b].assign(n, rad::Color{});
     out.sampled[b].assign(n, 0);
+    if (options.keep_light) out.light[b].assign(n, rad::Color{});
     // A component no cell's material has costs nothing.
     bool present = false;
     for (size_t i = 0; i < n && !present; ++i) {
@@ -265,6 +266,7 @@ ComponentBuffers sampleComponents(const ComponentTracer& tracer, const ImageSetu
       return {divideChannels(radiance, coef), static_cast<float>(sd)};
     }, test);
     tbb::parallel_for(size_t{0}, n, [&](size_t i) {
+      if (options.keep_light && cells[i].has(k)) out.light[b][i] = r.value[i];
       if (r.sampled[i] || !cells[i].has(k)) return;
       const rad::Color v = multiplyChannels(r.value[i], cells[i].coef(k));
       if (options.keep_buffers) out.radiance[b][i] = v;

@@ -42,6 +42,10 @@ struct ComponentSamplerOptions {
   // picture-sized buffer per breakable component when no component output
   // is asked for.
   bool keep_buffers = true;
+  // true: keep each breakable component's incoming light as its pass left it
+  // (ComponentBuffers::light), for capict -oe's light.NAME layers and the
+  // contact sheet made from them.
+  bool keep_light = false;
   // k > 0: every pass's test is noise-aware (adaptiveSample): corners must
   // differ by more than k standard deviations of the Monte Carlo noise the
   // tracer reports for them (ComponentSample::variance), so that -aa 0's
@@ -57,6 +61,10 @@ struct ComponentBuffers {
   std::array<rad::LargeBuffer<rad::Color>, kBufferCount> radiance;  // row 0 at the top (see keep_buffers)
   std::array<std::vector<std::uint8_t>, kBufferCount> sampled;      // 1 where the pass traced the cell
   std::array<std::size_t, kBufferCount> samples{};                  // cells traced per buffer
+  // With keep_light, per breakable buffer: the incoming light (radiance over
+  // the cell's coefficient), traced or interpolated; 0 where the cell's
+  // material lacks the component. Empty for the direct buffer.
+  std::array<rad::LargeBuffer<rad::Color>, kBufferCount> light;
   rad::LargeBuffer<rad::Color> composite;                           // sum of the buffers in order
   // Wall-clock seconds: [0] pass 0 (every cell's coefficients), [1 + b] the
   // pass of buffer b, with its share of compositing (0: not run).
