@@ -33,6 +33,11 @@ struct RenderOptions {
   int ambient_divisions = 512;              // -ad
   int ambient_supersamples = 128;           // -as
   std::string ambient_file;                 // -af
+  // -ao (on by default, not rpict's): the irradiance cache fills in a fixed
+  // order of tasks and waves (AmbientCalculator::runTasks), so that the
+  // picture is the same whatever the thread count; off, records are
+  // published as threads make them (faster to fill, order-dependent).
+  bool ambient_ordered_fill = true;
   // -ae/-ai, -aE/-aI: rpict's one set of modifier names, either excluded
   // from the ambient calculation (they take -av) or the only ones included.
   enum class AmbientSet : std::uint8_t { none, exclude, include };

@@ -2,6 +2,9 @@
 // scene's Embree geometry (SceneGeometry, engine/geometry/geometry.h).
 #include "engine/tracer.h"
 
+#include <tbb/parallel_for.h>
+
+#include "engine/ambient/ambient.h"
 #include "engine/geometry/geometry.h"
 #include "engine/geometry/instance_geometry.h"
 #include "engine/shading/shade.h"
@@ -57,6 +60,18 @@ std::optional<PrimaryHit> Tracer::tracePrimary(const Ray& ray, const Sampler& sa
 
 ComponentSample Tracer::shadeComponents(const PrimaryHit& hit, ComponentMask mask) const {
   return impl_->engine.shadeComponents(hit, mask);
+}
+
+void ComponentTracer::runTasks(std::size_t count, const std::function<void(std::size_t)>& task) const {
+  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) { task(k); });
+}
+
+void Tracer::runTasks(std::size_t count, const std::function<void(std::size_t)>& task) const {
+  if (const AmbientCalculator* a = impl_->engine.ambientCalculator()) {
+    a->runTasks(count, task);
+    return;
+  }
+  ComponentTracer::runTasks(count, task);
 }
 
 std::uint64_t Tracer::rayCount() const { return impl_->engine.rayCount(); }

@@ -4,7 +4,9 @@
 // A Tracer is immutable after construction and shared by all threads; all
 // per-ray state travels in RayState and the per-pixel Sampler.
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -99,6 +101,11 @@ class ComponentTracer {
   virtual std::optional<PrimaryHit> tracePrimary(const Ray& ray, const Sampler& sampler) const = 0;
   virtual ComponentSample shadeComponents(const PrimaryHit& hit, ComponentMask mask) const = 0;
   virtual Components traceComponents(const Ray& ray, Sampler& sampler) const = 0;
+  // Runs task(0) .. task(count - 1) concurrently, each on one thread. The
+  // default is a plain parallel loop; the Tracer runs them as its irradiance
+  // cache needs for a fill order fixed by the task numbers
+  // (AmbientCalculator::runTasks).
+  virtual void runTasks(std::size_t count, const std::function<void(std::size_t)>& task) const;
 };
 
 // The cube that bounds the scene for the ray calculation, as rpict keeps
@@ -139,6 +146,11 @@ class Tracer final : public ComponentTracer {
   // shadeComponents(hit, kAllComponents).radiance equals traceComponents() of
   // the same ray and sampler, component by component, bit for bit.
   ComponentSample shadeComponents(const PrimaryHit& hit, ComponentMask mask) const override;
+  // With the irradiance cache and -ao on, in waves whose records are
+  // published in a fixed order (AmbientCalculator::runTasks): the samplers
+  // run every cell through it, so that pictures do not depend on the thread
+  // count.
+  void runTasks(std::size_t count, const std::function<void(std::size_t)>& task) const override;
 
   // Number of rays traced so far by all threads (for -t progress reports).
   std::uint64_t rayCount() const;

@@ -1,9 +1,9 @@
 #!/bin/bash
-# End-to-end tests of tpict and apict: tpict_cli_test.sh CASE RENDER_BIN_DIR GETINFO_PATH
+# End-to-end tests of tpict and apict: tpict_cli_test.sh CASE RENDER_BIN_DIR GETINFO_PATH [SHARED_DIR]
 # Each case runs in a fresh temporary directory with a small scene of its own.
 # Exit 0 = pass, anything else = fail.
 set -u
-CASE=$1 TPICT=$2/tpict APICT=$2/apict GETINFO=$3
+CASE=$1 TPICT=$2/tpict APICT=$2/apict CAPICT=$2/capict GETINFO=$3 SHARED=${4:-}
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/capict_tpict.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK" || exit 2
@@ -186,6 +186,39 @@ apict)
   # shellcheck disable=SC2086
   "$APICT" $VIEW -x 90 -y 70 -ps 6 -pt .1 -n 2 room.rad | "$GETINFO" - > b2
   cmp -s b1 b2 || fail "apict -n 1 and -n 2 differ"
+  ;;
+ambient_threads)
+  # With the irradiance cache the fill order is fixed by the image's tiles
+  # (AmbientCalculator::runTasks): every renderer gives the same picture,
+  # and the same -af file, whatever the thread count, and apict -ps 1 still
+  # equals tpict. Cornell at 64x64 cells, one bounce.
+  SCENE="$SHARED/scenes/cornell"
+  [ -f "$SCENE/cornell.rad" ] || { echo "SKIP: no $SCENE/cornell.rad"; exit 0; }
+  cp "$SCENE/cornell.rad" "$SCENE/cornell.vf" .
+  opts=(-vf cornell.vf -x 64 -y 64 -ab 1)
+  for n in 1 2 4; do
+    "$TPICT" "${opts[@]}" -n $n -af t$n.amb cornell.rad | "$GETINFO" - > t$n || fail "tpict -n $n"
+    "$APICT" "${opts[@]}" -n $n cornell.rad | "$GETINFO" - > a$n || fail "apict -n $n"
+    "$CAPICT" "${opts[@]}" -n $n cornell.rad | "$GETINFO" - > c$n || fail "capict -n $n"
+  done
+  # The records after the header (its dates may differ).
+  for n in 1 2 4; do sed '1,/^$/d' t$n.amb > r$n; done
+  for n in 2 4; do
+    cmp -s t1 t$n || fail "tpict -n 1 and -n $n differ"
+    cmp -s a1 a$n || fail "apict -n 1 and -n $n differ"
+    cmp -s c1 c$n || fail "capict -n 1 and -n $n differ"
+    cmp -s r1 r$n || fail "tpict -af records of -n 1 and -n $n differ"
+  done
+  [ "$(stat -c %s r1)" -gt 1000 ] || fail "the -af file holds no records"
+  "$APICT" "${opts[@]}" -n 2 -ps 1 cornell.rad | "$GETINFO" - > ap || fail "apict -ps 1"
+  cmp -s t1 ap || fail "apict -ps 1 differs from tpict with the cache"
+  # The cache is really used (not -av everywhere): -ab 0 gives another picture.
+  "$TPICT" -vf cornell.vf -x 64 -y 64 -ab 0 -n 2 cornell.rad | "$GETINFO" - > t0 || fail "tpict -ab 0"
+  cmp -s t1 t0 && fail "-ab 1 gives the -ab 0 picture"
+  # -ao- publishes records as threads make them: the picture is still a
+  # picture of the scene (its bytes may differ between thread counts).
+  "$TPICT" "${opts[@]}" -n 2 -ao- cornell.rad > fast.hdr || fail "tpict -ao-"
+  [ "$("$GETINFO" -d < fast.hdr | tr -s " ")" = "-Y 64 +X 64" ] || fail "tpict -ao- resolution"
   ;;
 warnings)
   # The scene's warnings go to stderr in Radiance's form; -w turns them off.

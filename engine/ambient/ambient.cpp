@@ -7,6 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+
 #include "engine/ambient/ambient_file.h"
 #include "engine/ambient/ambient_hemisphere.h"
 #include "rad/error.h"
@@ -18,11 +22,19 @@ namespace {
 // Fixed-point scale of the -aw log sum: exact, order-independent addition.
 constexpr double kLogFixedScale = 4294967296.0;  // 2^32
 
+// runTasks' widest wave: enough tasks for a few threads to share (their
+// costs vary), few enough that concurrent tasks rarely redo each other's
+// records. A constant, never the thread count, so the fill order is fixed.
+constexpr std::size_t kMaxWave = 16;
+
 }  // namespace
 
 AmbientCalculator::AmbientCalculator(const RenderOptions& options, double scene_size_world,
                                      const Vec3& scene_min_world, std::string octree_name)
-    : options_(options), accuracy_(std::max(0.0, options.ambient_accuracy)), scene_size_world_(scene_size_world) {
+    : options_(options),
+      accuracy_(std::max(0.0, options.ambient_accuracy)),
+      scene_size_world_(scene_size_world),
+      scene_min_world_(scene_min_world) {
   // Radiance's setambres(): minarad from -ar, maxarad 64× that but at most
   // a fifth of the scene; both kept away from zero.
   const int ar = std::max(0, options.ambient_resolution);
@@ -86,6 +98,41 @@ std::size_t AmbientCalculator::memoryBytes() const {
   if (!cache_) return 0;
   std::lock_guard lock(log_mutex_);
   return cache_->memoryBytes() + log_.capacity() * sizeof(AmbientRecord);
+}
+
+void AmbientCalculator::runTasks(std::size_t count, const std::function<void(std::size_t)>& task) const {
+  if (!cache_ || !options_.ambient_ordered_fill) {
+    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) { task(k); });
+    return;
+  }
+  // Sets the thread's current task for the duration of one task body, and
+  // puts back what was there (null), also when the body throws.
+  struct Scope {
+    Scope(TaskRecords*& slot, TaskRecords* records) : slot_(slot), previous_(slot) { slot_ = records; }
+    ~Scope() { slot_ = previous_; }
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+    TaskRecords*& slot_;
+    TaskRecords* previous_;
+  };
+  std::vector<TaskRecords> wave_records;
+  std::size_t wave = 1;
+  for (std::size_t begin = 0; begin < count; begin += wave, wave = std::min(2 * wave, kMaxWave)) {
+    const std::size_t end = std::min(count, begin + wave);
+    wave_records.clear();
+    wave_records.resize(end - begin);
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(begin, end, 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t k = r.begin(); k != r.end(); ++k) {
+            const Scope scope(current_task_.local(), &wave_records[k - begin]);
+            task(k);
+          }
+        },
+        tbb::simple_partitioner());
+    for (const TaskRecords& t : wave_records)
+      for (const AmbientRecord& rec : t.made) store(rec);
+  }
 }
 
 void AmbientCalculator::addRecord(const AmbientRecord& record) const { store(record); }
@@ -154,9 +201,16 @@ rad::Color AmbientCalculator::ambient(const AmbientQuery& q, Sampler& sampler, A
   }
 
   const Vec3 side_normal = sgn * q.surface_normal_world;
+  // Inside runTasks: the shared records, then the task's own (each walk
+  // with its own coarse-level rule: the sum is the same whatever the
+  // threads, though not quite the one walk over both would give).
+  TaskRecords* const task = options_.ambient_ordered_fill ? current_task_.local() : nullptr;
   rad::Color sum;
-  const double wsum =
+  double wsum =
       cache_->interpolate(q.point_world, side_normal, q.shading_normal_world, q.ambient_depth, q.ray_weight, sum);
+  if (task && task->cache)
+    wsum += task->cache->interpolate(q.point_world, side_normal, q.shading_normal_world, q.ambient_depth,
+                                     q.ray_weight, sum);
   if (wsum > kTiny) return sum * static_cast<float>(1.0 / wsum);
 
   // A new value: its divisions follow W = 0.5^depth, the assumed average
@@ -178,7 +232,16 @@ rad::Color AmbientCalculator::ambient(const AmbientQuery& q, Sampler& sampler, A
   rec.position_gradient = {static_cast<float>(h.position_gradient[0]), static_cast<float>(h.position_gradient[1])};
   rec.direction_gradient = {static_cast<float>(h.direction_gradient[0]), static_cast<float>(h.direction_gradient[1])};
   rec.value = h.value;
-  if (!frozen_.load(std::memory_order_relaxed)) store(rec);
+  if (!frozen_.load(std::memory_order_relaxed)) {
+    if (!task) {
+      store(rec);
+    } else if (rec.radius_world[0] > kTiny) {  // what store() would keep
+      if (!task->cache)
+        task->cache = std::make_unique<AmbientCache>(scene_min_world_, scene_size_world_, accuracy_, min_radius_world_);
+      task->cache->insert(rec);
+      task->made.push_back(rec);
+    }
+  }
   if (side_normal.dot(q.shading_normal_world) < 0.9999) {  // textured: extrapolate to the shading normal
     rad::Color a;
     extrapolateAmbient(rec, q.point_world, q.shading_normal_world, a);

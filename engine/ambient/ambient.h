@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -19,11 +20,12 @@
 #include <utility>
 #include <vector>
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include "engine/ambient/ambient_cache.h"
 #include "engine/ray.h"
 #include "engine/render_options.h"
 #include "engine/sampler.h"
-#include "engine/ray.h"
 #include "rad/color.h"
 
 namespace engine {
@@ -130,6 +132,21 @@ class AmbientCalculator {
   rad::Color ambient(const AmbientQuery& query, Sampler& sampler, AmbientTraceFn trace,
                      double* variance = nullptr) const;
 
+  // Runs task(0) .. task(count - 1) on the threads, so that the cache fills
+  // in an order fixed by the task numbers alone (with -ao on and a cache;
+  // otherwise a plain parallel loop, records published as they are made).
+  // Tasks run in waves of consecutive numbers (1, 2, 4, 8, then 16 at a
+  // time: the first waves start from an emptier cache, where concurrent
+  // tasks would duplicate each other's records most). During a wave the
+  // shared cache does not change: each task looks up the shared records plus
+  // its own and keeps the records it makes to itself; after the wave they
+  // are published in task order, then creation order. A task must run on
+  // one thread from start to end and be a pure function of the cache it
+  // sees (its cells' values depend on their cells alone), the order of cells
+  // within it fixed; then the picture and the -af file do not depend on the
+  // thread count. Not re-entrant: a task must not call runTasks.
+  void runTasks(std::size_t count, const std::function<void(std::size_t)>& task) const;
+
   // Appends the records computed since the last sync to the -af file (no-op
   // without one). Throws rad::IoError on write errors.
   void sync() const;
@@ -155,12 +172,23 @@ class AmbientCalculator {
   rad::Color fallback() const;
   void store(const AmbientRecord& record) const;
 
+  // The records a task of runTasks makes, kept from the other tasks until
+  // its wave ends: its own small cache for its lookups, and the records in
+  // creation order for publishing.
+  struct TaskRecords {
+    std::unique_ptr<AmbientCache> cache;  // made with the first record
+    std::vector<AmbientRecord> made;
+  };
+
   RenderOptions options_;
   double accuracy_;            // -aa, clamped at 0
   double scene_size_world_;    // the octree cube's side
   double min_radius_world_;    // minarad
   double max_radius_world_;    // maxarad
+  Vec3 scene_min_world_;       // the octree cube's lower corner
   std::unique_ptr<AmbientCache> cache_;  // null for -aa 0
+  // The task each thread is running inside runTasks (null outside one).
+  mutable tbb::enumerable_thread_specific<TaskRecords*> current_task_{nullptr};
   std::atomic<bool> frozen_{false};
 
   // The -aw average: sum of ln(brightness) in fixed point so that the sum

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <functional>
 
 #include "engine/sampling/adaptive_grid.h"
 #include "engine/sampling/image_render.h"
@@ -29,14 +30,21 @@ int main(int argc, char** argv) {
     const engine::Tracer& tracer = session.tracer();
     // The whole grid is sampled first (squares need their neighbours), then
     // streamed out.
+    engine::AdaptiveTest test;
+    test.spacing = session.command().picture.sample_spacing;
+    test.threshold = session.command().picture.sample_threshold;
+    // The tiles go through the tracer, whose irradiance cache then fills in
+    // an order fixed by the grid (with -ps 1 tpict's order).
+    test.runner = [&tracer](std::size_t count, const std::function<void(std::size_t)>& task) {
+      tracer.runTasks(count, task);
+    };
     const engine::AdaptiveResult grid = engine::adaptiveSample(
-        image.xres, image.yres, session.command().picture.sample_spacing,
-        session.command().picture.sample_threshold, [&](int x, int row) {
+        image.xres, image.yres, [&](int x, int row) -> engine::CellSample {
           engine::Sampler sampler = engine::cellSampler(image, x, row);
           auto ray = engine::cellRay(image, x, row, sampler);
           // Components summed in their order, as tpict and capict sum them.
           return ray ? tracer.traceComponents(*ray, sampler).total() : rad::Color{};
-        });
+        }, test);
     session.writePicture([&](int begin, int end, rad::Color* out) {
       std::memcpy(out, grid.value.data() + static_cast<size_t>(begin) * image.xres,
                   sizeof(rad::Color) * static_cast<size_t>(end - begin) * image.xres);

@@ -20,8 +20,11 @@ constexpr const char* kUsage =
 int main(int argc, char** argv) {
   // The process environment is read here only, and passed down.
   return engine::runRenderer(argc, argv, rad::environmentLookup(environ), {kUsage, {}, {}, [](engine::RenderSession& session) {
-    session.writePicture([&](int begin, int end, rad::Color* out) {
-      engine::renderStratifiedRows(session.tracer(), session.image(), begin, end, out);
-    });
+    // Bands of whole tile rows, the same for any thread count (tile_order.h).
+    session.writePicture(
+        [&](int begin, int end, rad::Color* out) {
+          engine::renderStratifiedRows(session.tracer(), session.image(), begin, end, out);
+        },
+        engine::kBandTiles * engine::kTileCells);
   }});
 }

@@ -201,10 +201,10 @@ AdaptiveResult adaptiveSample(int width, int height, const CellFunction& cell, c
   for (int y = 0; y < height; y += step) ys.push_back(y);
   if (ys.back() != height - 1) ys.push_back(height - 1);
 
-  // The corners first: each is one cell, so any order gives the same values.
-  tbb::parallel_for(size_t{0}, ys.size(), [&](size_t j) {
-    for (int x : xs) grid.sample(x, ys[j]);
-  });
+  // The corners first, in tiles of about kTileCells cells a side, by bands
+  // as tpict's cells (with spacing 1 the same tiles: the same cache fill).
+  forEachInBands(test.runner, static_cast<int>(xs.size()), static_cast<int>(ys.size()), std::max(1, kTileCells / step),
+                 [&](int i, int j) { grid.sample(xs[i], ys[j]); });
   const int nx = static_cast<int>(xs.size()) - 1, ny = static_cast<int>(ys.size()) - 1;
   if (nx == 0 || ny == 0) {
     // A single row or column of corners: treat it as squares of zero height.
@@ -220,8 +220,9 @@ AdaptiveResult adaptiveSample(int width, int height, const CellFunction& cell, c
     const int pi = phase & 1, pj = phase >> 1;
     const int rows = (ny - pj + 1) / 2, cols = (nx - pi + 1) / 2;
     if (rows <= 0 || cols <= 0) continue;
-    tbb::parallel_for(0, rows * cols, [&](int k) {
-      const int i = pi + 2 * (k % cols), j = pj + 2 * (k / cols);
+    // Tiles of this phase's squares, about kTileCells cells a side.
+    forEachInTiles(test.runner, cols, 0, rows, std::max(1, kTileCells / (2 * step)), [&](int ci, int rj) {
+      const int i = pi + 2 * ci, j = pj + 2 * rj;
       grid.square(xs[i], ys[j], xs[i + 1], ys[j + 1], threshold);
     });
   }

@@ -8,11 +8,15 @@
 // Deterministic whatever the thread count: the cell function must depend on
 // the cell alone, and squares are processed in four phases (by the parity of
 // their column and row) so that no two squares running at once share a cell,
-// and the order in which shared edges are settled is fixed.
+// and the order in which shared edges are settled is fixed. The corners and
+// each phase's squares go to the threads in tiles (tile_order.h) through the
+// test's runner, so that a tracer's irradiance cache can fill in an order
+// fixed by the grid.
 #include <cstdint>
 #include <functional>
 #include <vector>
 
+#include "engine/sampling/tile_order.h"
 #include "rad/color.h"
 #include "rad/large_buffer.h"
 
@@ -94,6 +98,9 @@ struct AdaptiveTest {
   // sub-squares) to later ones; phase-0 squares see only their corners.
   bool edge_samples = false;
   AdaptiveWorkspace* workspace = nullptr;  // reused storage, when given
+  // Runs the tiles of corners and of squares (empty: a plain parallel
+  // loop). The renderers pass their tracer's (ComponentTracer::runTasks).
+  TaskRunner runner;
 };
 
 // Samples a width x height grid. spacing 1 computes every cell (the same

@@ -7,11 +7,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <new>
 #include <optional>
 #include <type_traits>
 
 #include "engine/sampling/adaptive_grid.h"
+#include "engine/sampling/tile_order.h"
 
 namespace engine {
 
@@ -137,6 +139,11 @@ ComponentBuffers sampleComponents(const ComponentTracer& tracer, const ImageSetu
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   const Clock::time_point start = Clock::now();
+  // The passes' tiles go through the tracer, whose irradiance cache then
+  // fills in an order fixed by the grid (tile_order.h).
+  const TaskRunner runner = [&tracer](std::size_t count, const std::function<void(std::size_t)>& task) {
+    tracer.runTasks(count, task);
+  };
   // Pass 0: the coefficients of every cell.
   tbb::parallel_for(0, h, [&](int row) {
     for (int x = 0; x < w; ++x) {
@@ -179,13 +186,16 @@ ComponentBuffers sampleComponents(const ComponentTracer& tracer, const ImageSetu
   {
     const BufferSampling& s = options.sampling[index(BufferId::direct)];
     const bool any_breakable = std::any_of(region.begin(), region.end(), [](std::uint32_t r) { return r != 0; });
-    AdaptiveTest test{s.spacing, s.threshold};
+    AdaptiveTest test;
+    test.spacing = s.spacing;
+    test.threshold = s.threshold;
     test.noise_multiplier = options.noise_multiplier;
     if (any_breakable) {
       test.region = region.data();
       test.edge_samples = true;
     }
     test.workspace = &workspace;
+    test.runner = runner;
     AdaptiveResult r = adaptiveSample(w, h, [&](int x, int row) -> CellSample {
       const Cell& c = cells[static_cast<size_t>(row) * w + x];
       if (!c.hit) return escapedRadiance(tracer, image, x, row);
@@ -241,12 +251,15 @@ ComponentBuffers sampleComponents(const ComponentTracer& tracer, const ImageSetu
       region[i] = cells[i].has(k) ? surface[i] : 0;
     });
     const BufferSampling& s = options.sampling[b];
-    AdaptiveTest test{s.spacing, s.threshold};
+    AdaptiveTest test;
+    test.spacing = s.spacing;
+    test.threshold = s.threshold;
     test.floor = floor.data();
     test.region = region.data();
     test.noise_multiplier = options.noise_multiplier;
     test.edge_samples = true;
     test.workspace = &workspace;
+    test.runner = runner;
     AdaptiveResult r = adaptiveSample(w, h, [&](int x, int row) -> CellSample {
       const size_t i = static_cast<size_t>(row) * w + x;
       const Cell& c = cells[i];

@@ -1,7 +1,6 @@
 #include "engine/sampling/image_render.h"
 
-#include <tbb/blocked_range2d.h>
-#include <tbb/parallel_for.h>
+#include <functional>
 
 namespace engine {
 
@@ -20,19 +19,17 @@ std::optional<Ray> cellRay(const ImageSetup& s, int x, int row_from_top, Sampler
 
 void renderStratifiedRows(const Tracer& tracer, const ImageSetup& s, int row_begin, int row_end,
                           rad::Color* out) {
-  tbb::parallel_for(
-      tbb::blocked_range2d<int>(row_begin, row_end, 1, 0, s.xres, 32),
-      [&](const tbb::blocked_range2d<int>& r) {
-        for (int row = r.rows().begin(); row != r.rows().end(); ++row)
-          for (int x = r.cols().begin(); x != r.cols().end(); ++x) {
-            Sampler sampler = cellSampler(s, x, row);
-            rad::Color c;
-            // The sum of the components in ComponentId order, as capict
-            // composites its buffers (Tracer::trace() gives the same).
-            if (auto ray = cellRay(s, x, row, sampler)) c = tracer.traceComponents(*ray, sampler).total();
-            out[static_cast<size_t>(row - row_begin) * s.xres + x] = c;
-          }
-      });
+  const TaskRunner run = [&tracer](std::size_t count, const std::function<void(std::size_t)>& task) {
+    tracer.runTasks(count, task);
+  };
+  forEachInTiles(run, s.xres, row_begin, row_end, kTileCells, [&](int x, int row) {
+    Sampler sampler = cellSampler(s, x, row);
+    rad::Color c;
+    // The sum of the components in ComponentId order, as capict
+    // composites its buffers (Tracer::trace() gives the same).
+    if (auto ray = cellRay(s, x, row, sampler)) c = tracer.traceComponents(*ray, sampler).total();
+    out[static_cast<size_t>(row - row_begin) * s.xres + x] = c;
+  });
 }
 
 }  // namespace engine

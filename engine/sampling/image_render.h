@@ -7,6 +7,7 @@
 
 #include "engine/ray.h"
 #include "engine/sampler.h"
+#include "engine/sampling/tile_order.h"
 #include "engine/tracer.h"
 #include "rad/color.h"
 #include "rad/view.h"
@@ -32,7 +33,11 @@ inline Sampler cellSampler(const ImageSetup& s, int x, int row, std::uint32_t sa
 std::optional<Ray> cellRay(const ImageSetup& s, int x, int row_from_top, Sampler& sampler);
 
 // Radiance of one jittered sample in each cell of rows [row_begin, row_end),
-// written row-major into `out` (xres values per row).
+// written row-major into `out` (xres values per row). The cells go to the
+// threads in tiles through tracer.runTasks (tile_order.h): with the
+// irradiance cache, the picture is the same whatever the thread count when
+// the rows come in bands of kBandTiles tile rows (RenderSession's
+// writePicture with that band), and then the same as apict -ps 1's.
 void renderStratifiedRows(const Tracer& tracer, const ImageSetup& s, int row_begin, int row_end,
                           rad::Color* out);
 

@@ -128,6 +128,8 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
   p.addInt("-ad", &ro.ambient_divisions, "ambient divisions");
   p.addInt("-as", &ro.ambient_supersamples, "ambient super-samples");
   p.addString("-af", &ro.ambient_file, "ambient file");
+  p.addToggle("-ao", &ro.ambient_ordered_fill, "ambient fill in fixed order",
+              "ambient fill in thread order");
   p.add(ambientList("-ae", false, false, ro, cmd.raypath));
   p.add(ambientList("-aE", false, true, ro, cmd.raypath));
   p.add(ambientList("-ai", true, false, ro, cmd.raypath));

@@ -88,14 +88,14 @@ rad::Header RenderSession::outputHeader() const {
   return h;
 }
 
-void RenderSession::writePicture(const RowProducer& produce) {
+void RenderSession::writePicture(const RowProducer& produce, int band_rows) {
   rad::ByteOutput out(stdout, "<stdout>");
   ScanlineWriter writer(out, outputHeader(), setup_.xres, setup_.yres, cmd_.picture.output_xyz);
   ProgressReporter progress(program_, cmd_.picture.report_interval_s, isatty(STDERR_FILENO) != 0);
   progress.start(tracer_->rayCount());
   // Bands of rows: enough work per band for every thread, small enough that
   // scanlines stream out steadily.
-  const int band = std::max(1, std::min(setup_.yres, 8 * threads_));
+  const int band = std::max(1, std::min(setup_.yres, band_rows > 0 ? band_rows : 8 * threads_));
   std::vector<rad::Color> rows(static_cast<size_t>(band) * setup_.xres);
   for (int row = 0; row < setup_.yres; row += band) {
     const int end = std::min(setup_.yres, row + band);

@@ -44,8 +44,10 @@ class RenderSession {
   // Computes rows [begin, end) of the picture into `out` (xres per row).
   using RowProducer = std::function<void(int row_begin, int row_end, rad::Color* out)>;
   // Writes the header and then the rows, band by band as `produce` makes them,
-  // with progress reports; stdout is flushed after every band.
-  void writePicture(const RowProducer& produce);
+  // with progress reports; stdout is flushed after every band. `band_rows`
+  // > 0 fixes the band (tpict's tiles need bands that do not depend on the
+  // thread count); 0: a few rows per thread.
+  void writePicture(const RowProducer& produce, int band_rows = 0);
 
  private:
   std::string program_;
