@@ -107,11 +107,14 @@ void AmbientCalculator::runTasks(std::size_t count, const std::function<void(std
   }
   // Sets the thread's current task for the duration of one task body, and
   // puts back what was there (null), also when the body throws.
-  struct Scope {
+  class Scope {
+   public:
     Scope(TaskRecords*& slot, TaskRecords* records) : slot_(slot), previous_(slot) { slot_ = records; }
     ~Scope() { slot_ = previous_; }
     Scope(const Scope&) = delete;
     Scope& operator=(const Scope&) = delete;
+
+   private:
     TaskRecords*& slot_;
     TaskRecords* previous_;
   };

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <atomic>
 #include <cmath>
@@ -465,6 +466,88 @@ TEST(Ambient, ParallelQueriesShareTheCacheSafely) {
   EXPECT_GT(parallel.cacheSize(), serial.cacheSize() / 2);
   EXPECT_LT(parallel.cacheSize(), serial.cacheSize() * 2);
   EXPECT_GT(parallel.memoryBytes(), parallel.cacheSize() * sizeof(AmbientRecord));
+}
+
+// The floor in rows of 48 points, one task a row, through runTasks on
+// `threads` threads: the values and the records' order.
+struct TaskFill {
+  std::vector<rad::Color> values;
+  std::vector<AmbientRecord> records;
+};
+TaskFill renderFloorInTasks(const RenderOptions& o, int threads) {
+  const AmbientCalculator calc(o, kSceneSize, kSceneMin);
+  const int n = 48;
+  TaskFill out;
+  out.values.resize(n * n);
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    calc.runTasks(n, [&](std::size_t row) {
+      for (int x = 0; x < n; ++x) {
+        const int k = static_cast<int>(row) * n + x;
+        Sampler s(0, static_cast<std::uint64_t>(k));
+        const Vec3 p(-2.0 + 4.0 * x / n, -2.0 + 4.0 * static_cast<double>(row) / n, 0.0);
+        out.values[k] = calc.ambient(floorQuery(p), s, roomSample);
+      }
+    });
+  });
+  out.records = calc.records();
+  return out;
+}
+
+TEST(Ambient, TasksFillTheCacheInTheSameOrderWhateverTheThreads) {
+  const TaskFill one = renderFloorInTasks(options(0.15), 1);
+  ASSERT_GT(one.records.size(), 10u);
+  for (int threads : {2, 4}) {
+    const TaskFill many = renderFloorInTasks(options(0.15), threads);
+    EXPECT_EQ(many.values, one.values) << threads << " threads";
+    ASSERT_EQ(many.records.size(), one.records.size()) << threads << " threads";
+    for (std::size_t i = 0; i < one.records.size(); ++i) {
+      EXPECT_EQ(many.records[i].position_world, one.records[i].position_world) << "record " << i;
+      EXPECT_EQ(many.records[i].value, one.records[i].value) << "record " << i;
+    }
+  }
+  // Records are published in task order: a wave's first task (row 0, alone
+  // in the first wave) made the first records, from the row's first point on.
+  EXPECT_FLOAT_EQ(one.records.front().position_world[0], -2.f);
+  EXPECT_FLOAT_EQ(one.records.front().position_world[1], -2.f);
+  // The old fill (-ao-) on one thread is the same plain loop over the rows,
+  // each record published at once: its own picture, close to this one.
+  RenderOptions fast = options(0.15);
+  fast.ambient_ordered_fill = false;
+  const TaskFill plain = renderFloorInTasks(fast, 1);
+  EXPECT_NE(plain.records.size(), 0u);
+  for (std::size_t k = 0; k < one.values.size(); ++k)
+    EXPECT_NEAR(plain.values[k][0], one.values[k][0], 0.25 * one.values[k][0]) << k;
+}
+
+TEST(Ambient, ATaskSeesItsOwnRecordsButNotThoseOfItsWave) {
+  const AmbientCalculator calc(options(0.2), kSceneSize, kSceneMin);
+  const rad::Color l(0.3f, 0.5f, 0.7f);
+  std::atomic<int> calls{0};
+  auto env = environment([&](const Vec3&) { return l; }, &calls);
+  // Waves of 1, then 2 tasks: task 0 alone; tasks 1 and 2 together, each
+  // computing the same point (neither sees the other's record), each
+  // reusing its own record for a second, nearby point.
+  std::vector<int> traced(3);
+  calc.runTasks(3, [&](std::size_t k) {
+    Sampler s(1, k);
+    const Vec3 p = k == 0 ? Vec3(-3, 0, 0) : Vec3(3, 0, 0);
+    const int before = calls.load();
+    calc.ambient(floorQuery(p), s, env);
+    calc.ambient(floorQuery(p + Vec3(1e-3, 0, 0)), s, env);
+    traced[k] = calls.load() - before;  // exact only if the tasks ran one at a time; > 0 either way
+  });
+  EXPECT_EQ(calc.cacheSize(), 3u);  // one record a task: task 2 could not use task 1's
+  const std::vector<AmbientRecord> records = calc.records();
+  EXPECT_FLOAT_EQ(records[0].position_world[0], -3.f);
+  EXPECT_FLOAT_EQ(records[1].position_world[0], 3.f);
+  EXPECT_FLOAT_EQ(records[2].position_world[0], 3.f);
+  for (int k = 0; k < 3; ++k) EXPECT_GT(traced[k], 0) << "task " << k;
+  // After the wave the shared cache serves everyone.
+  Sampler s(9, 9);
+  const int before = calls.load();
+  calc.ambient(floorQuery(Vec3(3, 0, 0)), s, env);
+  EXPECT_EQ(calls.load(), before);
 }
 
 TEST(Ambient, FrozenCacheComputesWithoutStoring) {

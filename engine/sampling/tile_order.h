@@ -20,9 +20,19 @@ using TaskRunner = std::function<void(std::size_t count, const std::function<voi
 inline constexpr int kTileCells = 32;
 inline constexpr int kBandTiles = 4;
 
+// Tasks of one row of tiles take its columns kTileSpread apart first (0, 4,
+// 8, ..., then 1, 5, 9, ...), so that the tiles a wave of the cache's fill
+// runs together are rarely neighbours, which would each make the records
+// along their common edge.
+inline constexpr int kTileSpread = 4;
+
+// The column of the c-th task of a row of tiles_x tiles.
+int spreadColumn(int c, int tiles_x);
+
 // Calls visit(i, j) for every i in [0, nx) and j in [j_begin, j_end), in
 // tiles of `tile` x `tile` starting at (0, j_begin), each tile one task of
-// `run`, tiles numbered row-major; within a tile by rows, then columns.
+// `run`, tile rows in order, each row's columns in spreadColumn's order;
+// within a tile by rows, then columns.
 void forEachInTiles(const TaskRunner& run, int nx, int j_begin, int j_end, int tile,
                     const std::function<void(int i, int j)>& visit);
 
