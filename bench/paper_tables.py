@@ -145,8 +145,8 @@ def main():
     for case, folder, opts, cells, scene_dir in wanted_cases(a, "paper_tables"):
         entry = {"options": " ".join(opts), "cells_per_pixel": cells, "rows": {}}
         variants = built + ["tpict2"] + (["capict_tuned"] if "capict" in built and case in TUNED else [])
-        # Times on a shared VM drift by +-20% between runs, and with a cache
-        # the work itself varies with the fill order: the cached cases run
+        # Times on a shared VM drift by +-20% between runs (the cache's fill,
+        # and so the work, is the same every time unless -ao-): the cached cases run
         # every variant `--repeat` times, round-robin, and report the median.
         # The case without a cache does the same work every time and takes
         # minutes: once.
