@@ -4,12 +4,11 @@ file(GLOB PARSER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB PARSER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM PARSER_SOURCES ${PARSER_TESTS})
 
-find_package(TBB REQUIRED)
 add_library(parser ${PARSER_SOURCES})
 target_include_directories(parser PUBLIC ${PROJECT_SOURCE_DIR})
 # rad: SceneError is a rad::FormatError; cal: the function language of
 # genrev, genworm and gensurf.
-target_link_libraries(parser PUBLIC rad cal PRIVATE TBB::tbb)
+target_link_libraries(parser PUBLIC rad cal)
 
 add_subdirectory(programs)
 

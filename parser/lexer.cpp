@@ -1,9 +1,5 @@
 #include "parser/lexer.h"
 
-#include <sys/mman.h>
-#include <sys/stat.h>
-
-#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstdint>
@@ -15,8 +11,6 @@ namespace parser {
 namespace {
 
 constexpr std::size_t kBufferSize = 1 << 16;
-// Files at least this large are mapped by readWholeFile.
-constexpr off_t kMinMappedBytes = off_t{1} << 20;
 
 inline bool isSpace(int c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
 inline bool isDigit(char c) { return c >= '0' && c <= '9'; }
@@ -24,15 +18,7 @@ inline bool isQuote(int c) { return c == '"' || c == '\''; }
 
 }  // namespace
 
-Input::Input(std::string text) : buf_(text.begin(), text.end()), data_(buf_.data()), end_(buf_.size()) {}
-
-Input Input::view(std::string_view text, int first_line) {
-  Input in;
-  in.data_ = text.data();
-  in.end_ = text.size();
-  in.line_ = first_line;
-  return in;
-}
+Input::Input(std::string text) : buf_(text.begin(), text.end()), end_(buf_.size()) {}
 
 Input Input::openFile(const std::string& path, const std::string& display_name) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
@@ -44,41 +30,7 @@ Input Input::openFile(const std::string& path, const std::string& display_name) 
   in.own_file_ = true;
   in.name_ = display_name;
   in.buf_.resize(kBufferSize);
-  in.data_ = in.buf_.data();
   return in;
-}
-
-FileText readWholeFile(const std::string& path, const std::string& display_name) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr)
-    throw rad::IoError(rad::FileLoc{display_name}, std::string("cannot open file: ") + std::strerror(errno));
-  FileText text;
-  // A large regular file is mapped rather than copied (a big scene is tens
-  // of megabytes). Private and read-only: the scene reads what was there
-  // when it was opened, as far as the system allows.
-  struct stat st {};
-  if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= kMinMappedBytes) {
-    const auto size = static_cast<std::size_t>(st.st_size);
-    void* map = mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fileno(f), 0);
-    if (map != MAP_FAILED) {
-      std::fclose(f);
-      text.bytes = std::shared_ptr<const char>(static_cast<const char*>(map),
-                                               [size](const char* p) { munmap(const_cast<char*>(p), size); });
-      text.size = size;
-      return text;
-    }
-  }
-  std::string all;
-  std::vector<char> block(kBufferSize);
-  for (std::size_t n; (n = std::fread(block.data(), 1, block.size(), f)) > 0;) all.append(block.data(), n);
-  const bool failed = std::ferror(f) != 0;
-  const int error = errno;
-  std::fclose(f);
-  if (failed) throw rad::IoError(rad::FileLoc{display_name}, std::string("read error: ") + std::strerror(error));
-  auto kept = std::make_shared<std::string>(std::move(all));
-  text.size = kept->size();
-  text.bytes = std::shared_ptr<const char>(kept, kept->data());
-  return text;
 }
 
 Input Input::standardInput() {
@@ -86,7 +38,6 @@ Input Input::standardInput() {
   in.file_ = stdin;
   in.name_ = "standard input";
   in.buf_.resize(kBufferSize);
-  in.data_ = in.buf_.data();
   return in;
 }
 
@@ -117,7 +68,7 @@ bool Input::refill() {
 bool Input::takePlainWord(std::string& word) {
   for (;;) {
     while (pos_ < end_) {
-      const char c = data_[pos_];
+      const char c = buf_[pos_];
       if (!isSpace(static_cast<unsigned char>(c))) break;
       if (c == '\n') ++line_;
       ++pos_;
@@ -127,13 +78,13 @@ bool Input::takePlainWord(std::string& word) {
   }
   std::size_t i = pos_;
   while (i < end_) {
-    const char c = data_[i];
+    const char c = buf_[i];
     if (isSpace(static_cast<unsigned char>(c))) break;
     if (isQuote(c)) return false;
     ++i;
   }
   if (i == end_) return false;  // may continue in the next buffer: slow path
-  word.assign(data_ + pos_, i - pos_);
+  word.assign(buf_.data() + pos_, i - pos_);
   pos_ = i;
   return true;
 }

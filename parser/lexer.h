@@ -25,9 +25,6 @@ class Input {
   static Input openFile(const std::string& path, const std::string& display_name);
   // Standard input (not closed afterwards).
   static Input standardInput();
-  // Reads `text` in place, without a copy (it must outlive the Input); its
-  // first line is numbered `first_line`.
-  static Input view(std::string_view text, int first_line);
 
   Input(Input&&) noexcept = default;
   Input& operator=(Input&&) noexcept = default;
@@ -35,18 +32,16 @@ class Input {
 
   int get() {
     if (pos_ == end_ && !refill()) return kEof;
-    const int c = static_cast<unsigned char>(data_[pos_++]);
+    const int c = static_cast<unsigned char>(buf_[pos_++]);
     if (c == '\n') ++line_;
     return c;
   }
   // Puts back the character just read by get() (not kEof).
   void unget() {
     --pos_;
-    if (data_[pos_] == '\n') --line_;
+    if (buf_[pos_] == '\n') --line_;
   }
   int line() const { return line_; }
-  // How far a view (or a string) has been read, in bytes.
-  std::size_t offset() const { return pos_; }
 
   // Fast path for readWord(): when the whole next word (unquoted) lies in
   // the buffer, appends it to `word`, consumes it and returns true. Leaves
@@ -58,7 +53,6 @@ class Input {
   bool refill();
 
   std::vector<char> buf_;
-  const char* data_ = nullptr;  // buf_'s, or a view's text
   std::size_t pos_ = 0;
   std::size_t end_ = 0;
   std::FILE* file_ = nullptr;
@@ -66,17 +60,6 @@ class Input {
   std::string name_;  // the file's name in messages
   int line_ = 1;
 };
-
-// The bytes of a whole file (mapped, or read into memory).
-struct FileText {
-  std::shared_ptr<const char> bytes;
-  std::size_t size = 0;
-  std::string_view view() const { return {bytes.get(), size}; }
-};
-
-// The whole of the file at `path`, named `display_name` in messages (the
-// errors Input::openFile gives).
-FileText readWholeFile(const std::string& path, const std::string& display_name);
 
 // Skips white space; returns the next character without consuming it, or kEof.
 int peekNonspace(Input& in);

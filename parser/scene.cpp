@@ -2,20 +2,43 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
-#include "parser/arena.h"
 #include "parser/error.h"
-#include "parser/parallel_reader.h"
 #include "parser/reader.h"
 #include "rad/raypath.h"
 
 namespace parser {
 
+// Arguments and names live in large blocks that never move, so that objects
+// can hold spans into them and growing the scene never copies what is
+// already read (bench/scene_parse_bench measures what a large scene takes).
+template <class T>
+class Arena {
+ public:
+  std::span<T> allocate(std::size_t n) {
+    if (n > capacity_ - used_) {
+      const std::size_t size = n > kBlock ? n : kBlock;
+      blocks_.push_back(std::make_unique_for_overwrite<T[]>(size));
+      used_ = 0;
+      capacity_ = size;
+    }
+    T* p = blocks_.back().get() + used_;
+    used_ += n;
+    return {p, n};
+  }
+
+ private:
+  static constexpr std::size_t kBlock = std::size_t{1} << 16;
+  std::vector<std::unique_ptr<T[]>> blocks_;
+  std::size_t used_ = 0;
+  std::size_t capacity_ = 0;
+};
+
 struct Scene::Storage {
   Arena<double> reals;
   Arena<char> chars;
   Arena<std::string_view> strings;
-  std::vector<ArenaSet> kept;  // of parallel reads, which objects' views point into
   std::vector<std::unique_ptr<Storage>> appended;  // appended scenes' storage, kept for their objects' views
   std::vector<MeshUse> meshes;
   std::unordered_map<std::int32_t, std::size_t> mesh_of;          // object -> meshes index
@@ -106,7 +129,6 @@ class SceneBuilder {
     const auto source = static_cast<std::uint32_t>(scene_.sources_.size());
     scene_.sources_.push_back(origin);
     StatementReader reader(in, origin);
-    std::vector<std::string_view> strings;
     for (;;) {
       switch (reader.next()) {
         case StatementReader::Kind::end:
@@ -114,76 +136,29 @@ class SceneBuilder {
         case StatementReader::Kind::comment:
           break;
         case StatementReader::Kind::command:
-          command(reader.command(), reader.place(reader.commandLine()), depth);
+          command(reader, depth);
           break;
-        case StatementReader::Kind::object: {
-          const RawObject& raw = reader.object();
-          strings.assign(raw.strings.begin(), raw.strings.begin() + static_cast<std::ptrdiff_t>(raw.string_count));
-          ReadStatement st;
-          st.kind = StatementReader::Kind::object;
-          st.type = raw.type;
-          st.line = raw.line;
-          st.modifier = raw.modifier;
-          st.name = raw.name;
-          st.alias_target = raw.alias_target;
-          st.strings = strings;
-          st.reals = raw.reals;
-          add(st, source);
+        case StatementReader::Kind::object:
+          add(reader, source);
           break;
-        }
       }
     }
   }
 
-  // Reads a whole text in memory: a large one on several threads
-  // (parallel_reader.h), with the same result.
-  void readWhole(std::string_view text, const StreamOrigin& origin, int depth) {
-    if (text.size() < ParallelStatements::kMinParallelBytes) {
-      Input in = Input::view(text, 1);
-      read(in, origin, depth);
-      return;
-    }
-    const auto source = static_cast<std::uint32_t>(scene_.sources_.size());
-    scene_.sources_.push_back(origin);
-    ParallelStatements statements(text, origin);
-    const auto use = [&](const ReadStatement& s) {
-      if (s.kind == StatementReader::Kind::command)
-        command(std::string(s.command), origin.at(s.line), depth);
-      else
-        add(s, source);
-    };
-    // The objects read point into the statements' arenas, also when an
-    // error comes midway.
-    try {
-      statements.forEach(use);
-    } catch (...) {
-      keep(statements);
-      throw;
-    }
-    keep(statements);
-  }
-
  private:
-  void keep(ParallelStatements& statements) {
-    for (ArenaSet& a : statements.takeArenas()) scene_.storage_->kept.push_back(std::move(a));
-  }
-
-  void command(const std::string& cmd, const Place& here, int depth) {
+  void command(const StatementReader& reader, int depth) {
+    const std::string& cmd = reader.command();
+    const Place here = reader.place(reader.commandLine());
     CommandContext ctx = options_.commands;
     ctx.depth = depth;
-    const std::string output = runCommandAt(here, cmd, ctx);
-    readWhole(output, StreamOrigin::commandOutput(here, cmd), depth + 1);
+    Input in(runCommandAt(here, cmd, ctx));
+    read(in, StreamOrigin::commandOutput(here, cmd), depth + 1);
   }
 
-  [[noreturn]] void failObject(const ReadStatement& s, std::uint32_t source, const std::string& what) const {
-    throw SceneError(scene_.sources_[source].at(s.line),
-                     std::string(typeName(s.type)) + " '" + std::string(s.name) + "': " + what);
-  }
-
-  std::int32_t lookup(const ReadStatement& s, std::uint32_t source, std::string_view name, const char* role) {
+  std::int32_t lookup(const StatementReader& reader, const std::string& name, const char* role) {
     if (name == "void") return kVoid;
     const std::int32_t m = scene_.findModifier(name);
-    if (m == kVoid) failObject(s, source, std::string("undefined ") + role + " '" + std::string(name) + "'");
+    if (m == kVoid) reader.failObject(std::string("undefined ") + role + " '" + name + "'");
     return m;
   }
 
@@ -202,7 +177,8 @@ class SceneBuilder {
     return true;
   }
 
-  void add(const ReadStatement& raw, std::uint32_t source) {
+  void add(const StatementReader& reader, std::uint32_t source) {
+    const RawObject& raw = reader.object();
     Scene::Storage& store = *scene_.storage_;
     Object o;
     o.type = raw.type;
@@ -210,8 +186,8 @@ class SceneBuilder {
     o.line = static_cast<std::uint32_t>(raw.line);
     if (raw.type == Type::alias) {
       const bool inherit = raw.modifier == "inherit";
-      o.modifier = inherit ? kVoid : lookup(raw, source, raw.modifier, "modifier");
-      std::int32_t target = lookup(raw, source, raw.alias_target, "alias target");
+      o.modifier = inherit ? kVoid : lookup(reader, raw.modifier, "modifier");
+      std::int32_t target = lookup(reader, raw.alias_target, "alias target");
       // Skip pass-through aliases to reach what they stand for.
       target = skipPassThrough(target);
       if (inherit || o.modifier == at(target).modifier) {
@@ -219,31 +195,18 @@ class SceneBuilder {
       } else {
         // Shades as a copy of the target with our modifier; the target is
         // found again by name at render time, so keep the name.
-        if (raw.lasting) {
-          o.strings = raw.strings;  // {alias_target}, in the arenas
-        } else {
-          auto s = store.strings.allocate(1);
-          s[0] = store.save(raw.alias_target);
-          o.strings = s;
-        }
+        auto s = store.strings.allocate(1);
+        s[0] = store.save(raw.alias_target);
+        o.strings = s;
       }
       o.material = aliasMaterial(o, target);
     } else {
-      if (raw.modifier == "inherit") failObject(raw, source, "'inherit' is only allowed as the modifier of an alias");
-      o.modifier = lookup(raw, source, raw.modifier, "modifier");
-      if (raw.lasting) {
-        o.strings = raw.strings;
-        o.reals = raw.reals;
-      } else {
-        storeArguments(o, raw.strings, raw.reals);
-      }
+      if (raw.modifier == "inherit") reader.failObject("'inherit' is only allowed as the modifier of an alias");
+      o.modifier = lookup(reader, raw.modifier, "modifier");
+      storeArguments(o, std::span<const std::string>(raw.strings.data(), raw.string_count), raw.reals);
       o.material = plainMaterial(o);
     }
-    if (raw.lasting)
-      o.name = raw.name;
-    else
-      o.name = store.save(raw.name);
-    push(o);
+    push(o, raw.name);
   }
 
 
@@ -291,8 +254,7 @@ class SceneBuilder {
       storeArguments(o, in.strings, in.reals);
       o.material = plainMaterial(o);
     }
-    o.name = store.save(in.name);
-    push(o);
+    push(o, in.name);
   }
 
  private:
@@ -332,8 +294,8 @@ class SceneBuilder {
     return o.modifier == kVoid ? kVoid : at(o.modifier).material;
   }
 
-  // Adds an object whose name is stored already.
-  void push(const Object& o) {
+  void push(Object o, std::string_view name) {
+    o.name = scene_.storage_->save(name);
     const auto index = static_cast<std::int32_t>(scene_.objects_.size());
     scene_.objects_.push_back(o);
     if (isModifier(o.type)) {
@@ -395,8 +357,8 @@ void Scene::loadMeshes(const ParseOptions& options) {
 }
 
 void Scene::readText(std::string text, const std::string& where, const ParseOptions& options) {
-  reserveFor(text.size());
-  SceneBuilder(*this, options).readWhole(text, StreamOrigin::file(where), options.commands.depth);
+  Input in(std::move(text));
+  SceneBuilder(*this, options).read(in, StreamOrigin::file(where), options.commands.depth);
 }
 
 void Scene::readFile(const std::string& path, const ParseOptions& options) {
@@ -413,18 +375,22 @@ void Scene::readFile(const std::string& path, const ParseOptions& options) {
     builder.read(in, StreamOrigin::file("standard input"), options.commands.depth);
     return;
   }
-  const FileText text = readWholeFile(joinPath(options.commands.cwd, path), path);
-  reserveFor(text.size);
-  builder.readWhole(text.view(), StreamOrigin::file(path), options.commands.depth);
+  const std::string full = joinPath(options.commands.cwd, path);
+  Input in = Input::openFile(full, path);
+  reserveFor(full);
+  builder.read(in, StreamOrigin::file(path), options.commands.depth);
 }
 
-void Scene::reserveFor(std::size_t text_size) {
-  // Room for as many objects as the text could plausibly hold, so that a
+void Scene::reserveFor(const std::string& path) {
+  // Room for as many objects as the file could plausibly hold, so that a
   // large scene's object list is not copied each time it doubles. Pages
   // reserved but never written cost nothing; a wrong guess only means the
   // vector grows as it would have.
-  constexpr std::size_t kBytesPerObject = 48;
-  const std::size_t wanted = objects_.size() + text_size / kBytesPerObject;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) return;
+  constexpr std::uintmax_t kBytesPerObject = 48;
+  const std::size_t wanted = objects_.size() + static_cast<std::size_t>(size / kBytesPerObject);
   if (wanted > objects_.capacity()) objects_.reserve(std::max(wanted, 2 * objects_.capacity()));
 }
 

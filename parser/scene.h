@@ -124,8 +124,8 @@ class Scene {
  private:
   friend class SceneBuilder;
   struct Storage;
-  // Reserves room for the objects of a scene text of this size.
-  void reserveFor(std::size_t text_size);
+  // Reserves room for the objects of the file at `path` (by its size).
+  void reserveFor(const std::string& path);
   std::vector<Object> objects_;
   std::vector<StreamOrigin> sources_;  // where each stream's lines are
   std::unordered_map<std::string_view, std::int32_t> modifiers_;
