@@ -1,5 +1,12 @@
 #include "parser/octree_file.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -92,6 +99,9 @@ class OctreeReader {
     out_.object_count = integer(out_.object_size);
     if (out_.object_count < 0 || out_.object_count > std::numeric_limits<std::int32_t>::max())
       fail("bad object count " + std::to_string(out_.object_count));
+    // A bit an object, for no more objects than the file has bits.
+    if (options_.objects_in_tree)
+      out_.in_tree.assign(std::min(static_cast<std::size_t>(out_.object_count), 8 * bytes_.size()), false);
     readTree();
     if (out_.frozen() && options_.objects) readObjects();
     return std::move(out_);
@@ -166,6 +176,12 @@ class OctreeReader {
         fail("damaged octree (a set names object " + std::to_string(o) + " of " +
              std::to_string(out_.object_count) + ")");
       set_.push_back(static_cast<std::int32_t>(o));
+      if (options_.objects_in_tree) {
+        if (static_cast<std::size_t>(o) < out_.in_tree.size())
+          out_.in_tree[static_cast<std::size_t>(o)] = true;
+        else
+          out_.in_tree_beyond.push_back(static_cast<std::int32_t>(o));
+      }
     }
     return options_.tree ? out_.tree.addSet(set_) : OctreeTree::kEmpty;
   }
@@ -226,6 +242,10 @@ class OctreeReader {
       type_names.push_back(t);
     }
     Scene scene;
+    // Room for the objects at once, no more than the bytes left can hold:
+    // each takes a type byte, its modifier, a name's NUL and two counts.
+    const auto least = static_cast<std::size_t>(out_.object_size) + 6;
+    scene.reserve(std::min(static_cast<std::size_t>(out_.object_count), remaining() / least));
     const std::uint32_t source = scene.addIndexedSource(name_);
     std::vector<std::string_view> strings;
     std::vector<double> reals;
@@ -296,7 +316,51 @@ OctreeFile readOctree(std::string_view bytes, const std::string& name, const Oct
   return OctreeReader(bytes, name, options).read();
 }
 
+namespace {
+
+// A regular file mapped read-only: the reader parses the page cache in place,
+// without copying (nor zero-filling a buffer for) an octree of many MB.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+      int flags = MAP_PRIVATE;
+#ifdef MAP_POPULATE
+      flags |= MAP_POPULATE;  // all of it is read: one fault-in rather than one a page
+#endif
+      void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, flags, fd, 0);
+      if (p != MAP_FAILED) {
+        data_ = p;
+        size_ = static_cast<std::size_t>(st.st_size);
+      }
+    }
+    ::close(fd);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  ~MappedFile() {
+    if (data_) ::munmap(data_, size_);
+  }
+  bool mapped() const { return data_ != nullptr; }
+  std::string_view bytes() const { return {static_cast<const char*>(data_), size_}; }
+
+ private:
+  void* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+}  // namespace
+
 OctreeFile readOctreeFile(const std::string& path, const OctreeReadOptions& options) {
+  if (path != "-") {
+    const MappedFile mapped(path);
+    if (mapped.mapped()) return readOctree(mapped.bytes(), path, options);
+  }
+  // Standard input, pipes, empty files and what cannot be mapped (the
+  // reader says why a file cannot be opened).
   const std::vector<std::uint8_t> bytes = rad::ByteInput::open(path).readRest();
   const std::string_view view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   return readOctree(view, path == "-" ? "standard input" : path, options);
@@ -333,7 +397,11 @@ double decodePortableReal(std::span<const std::uint8_t, 5> b) {
   if (m == 0) return 0.0;  // the exponent byte is ignored then
   // getflt: the mantissa's midpoint (a half away from zero), scaled.
   const double d = (static_cast<double>(m) + 0.5 - (m < 0 ? 1 : 0)) * (1.0 / 0x7fffffff);
-  return std::ldexp(d, static_cast<std::int8_t>(b[4]));
+  // ldexp by a multiplication: 2^e for e in [-128, 127] is a normal double
+  // and d is at least 2^-32 in magnitude, so the product is exact, as
+  // ldexp's is (a frozen octree's million objects have ten reals each).
+  const int e = static_cast<std::int8_t>(b[4]);
+  return d * std::bit_cast<double>(static_cast<std::uint64_t>(1023 + e) << 52);
 }
 
 }  // namespace parser

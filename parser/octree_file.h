@@ -89,6 +89,10 @@ class OctreeTree {
 struct OctreeReadOptions {
   bool tree = true;     // keep the subdivision (otherwise it is checked and skipped)
   bool objects = true;  // read a frozen octree's objects into `scene`
+  // Mark the objects the tree's sets name in OctreeFile::in_tree (a bit an
+  // object) whether or not the tree is kept: what rpict's staleness check
+  // needs, without the tree's memory.
+  bool objects_in_tree = false;
 };
 
 struct OctreeFile {
@@ -100,6 +104,11 @@ struct OctreeFile {
   std::vector<std::string> scene_files;  // as recorded; empty for a frozen octree
   std::int64_t object_count = 0;         // the objects the tree's indices refer to
   OctreeTree tree;                       // empty unless options.tree
+  // With options.objects_in_tree, the objects the sets name: a bit for each
+  // of the first objects (as many as the file has bits, so that an absurd
+  // count costs nothing), the indices of any others listed.
+  std::vector<bool> in_tree;
+  std::vector<std::int32_t> in_tree_beyond;
   // A frozen octree's objects (options.objects), numbered as in the file,
   // placed as "file: object N"; modifiers resolved as the text reader
   // resolves them. Its meshes are not loaded yet (Scene::loadMeshes).

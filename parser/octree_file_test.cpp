@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -221,6 +223,23 @@ TEST(OctreeFile, TreeLeavesHoldTheSurfacesInTheirCubes) {
        });
   for (std::size_t i = 0; i < seen.size(); ++i)
     if (!isModifier(scene.objects()[i].type)) EXPECT_GT(seen[i], 0) << scene.objects()[i].name;
+}
+
+// What a renderer reads (objects_in_tree without the tree): a bit for
+// exactly the objects the sets name, for recorded and frozen octrees alike.
+TEST(OctreeFile, ObjectsInTreeAreTheSetsObjects) {
+  for (const char* name : {"files.oct", "frozen.oct"}) {
+    const OctreeFile full = readOctree(slurp(name), name);
+    std::vector<bool> named(static_cast<std::size_t>(full.object_count), false);
+    for (std::size_t s = 0; s < full.tree.setCount(); ++s)
+      for (const std::int32_t i : full.tree.set(static_cast<OctreeTree::Node>(-static_cast<std::int64_t>(s) - 2)))
+        named[static_cast<std::size_t>(i)] = true;
+    const OctreeFile marks = readOctree(slurp(name), name, {.tree = false, .objects = true, .objects_in_tree = true});
+    EXPECT_EQ(marks.tree.setCount(), 0U) << name;
+    EXPECT_EQ(marks.in_tree, named) << name;
+    EXPECT_TRUE(marks.in_tree_beyond.empty()) << name;
+    EXPECT_GT(std::count(named.begin(), named.end(), true), 0) << name;
+  }
 }
 
 TEST(OctreeFile, FrozenObjectsEqualTheText) {

@@ -212,9 +212,12 @@ class SceneBuilder {
  public:
   // An object of binary scene data (a frozen octree), modifier by index.
   void addIndexed(const IndexedObject& in, std::uint32_t source, std::uint32_t number) {
-    const Place place = scene_.sources_[source].at(static_cast<int>(number));
+    // The place is made only for a message: a frozen octree appends a
+    // million objects, and building "file: object N" for each costs more
+    // than storing them.
     const auto fail = [&](const std::string& what) {
-      throw SceneError(place, std::string(typeName(in.type)) + " '" + std::string(in.name) + "': " + what);
+      throw SceneError(scene_.sources_[source].at(static_cast<int>(number)),
+                       std::string(typeName(in.type)) + " '" + std::string(in.name) + "': " + what);
     };
     const auto count = static_cast<std::int32_t>(scene_.objects_.size());
     if (in.modifier != kVoid && (in.modifier < 0 || in.modifier >= count))
@@ -384,9 +387,11 @@ std::uint32_t Scene::addIndexedSource(const std::string& where) {
 }
 
 void Scene::appendIndexed(const IndexedObject& object, std::uint32_t source, std::uint32_t number) {
-  const ParseOptions none;
-  SceneBuilder(*this, none).addIndexed(object, source, number);
+  static const ParseOptions kNone;  // indexed objects run no commands and read no files
+  SceneBuilder(*this, kNone).addIndexed(object, source, number);
 }
+
+void Scene::reserve(std::size_t objects) { objects_.reserve(objects); }
 
 Scene parseFiles(const std::vector<std::string>& paths, const ParseOptions& options) {
   Scene scene;

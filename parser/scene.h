@@ -95,6 +95,9 @@ class Scene {
   // text reader checks (argument counts, modifier names) and throws
   // SceneError at "where: object `number`" otherwise.
   void appendIndexed(const IndexedObject& object, std::uint32_t source, std::uint32_t number);
+  // Room for this many objects in all, so that a reader that knows its
+  // count (a frozen octree) appends without moving the objects read so far.
+  void reserve(std::size_t objects);
 
   // A mesh object's compiled mesh, and where the modifiers stored in it are
   // among objects() (Radiance's mat0: they follow every object read from

@@ -32,6 +32,10 @@ std::optional<std::string> fileStart(const std::string& path, std::size_t bytes)
   }
 }
 
+// A renderer builds its own acceleration structure: of the tree it needs only
+// which objects it names (for checkStale).
+constexpr OctreeReadOptions kRendererRead{.tree = false, .objects = true, .objects_in_tree = true};
+
 // Re-reads the files an octree records, with every error naming the octree.
 // (Meshes' modifiers are not yet loaded: the octree does not count them.)
 Scene readRecordedFiles(const OctreeFile& oct, const std::string& name, const ParseOptions& options) {
@@ -53,14 +57,16 @@ void checkStale(const OctreeFile& oct, const Scene& scene, const std::string& na
     throw SceneError(rad::FileLoc{name}, "bad object count (" + std::to_string(oct.object_count) +
                                              " in the octree, " + std::to_string(scene.objects().size()) +
                                              " in its scene files); octree stale?");
-  for (std::size_t s = 0; s < oct.tree.setCount(); ++s)
-    for (const std::int32_t i : oct.tree.set(static_cast<OctreeTree::Node>(-static_cast<std::int64_t>(s) - 2))) {
-      const Object& o = scene.objects()[static_cast<std::size_t>(i)];
-      if (isModifier(o.type))
-        throw SceneError(rad::FileLoc{name}, "modifier in tree (" + std::string(typeName(o.type)) + " '" +
-                                                 std::string(o.name) + "' at " + scene.location(o) +
-                                                 "); octree stale?");
-    }
+  const auto check = [&](std::size_t i) {
+    const Object& o = scene.objects()[i];
+    if (isModifier(o.type))
+      throw SceneError(rad::FileLoc{name}, "modifier in tree (" + std::string(typeName(o.type)) + " '" +
+                                               std::string(o.name) + "' at " + scene.location(o) +
+                                               "); octree stale?");
+  };
+  for (std::size_t i = 0; i < oct.in_tree.size(); ++i)
+    if (oct.in_tree[i]) check(i);
+  for (const std::int32_t i : oct.in_tree_beyond) check(static_cast<std::size_t>(i));
 }
 
 SceneInput fromOctree(OctreeFile oct, const std::string& name, const ParseOptions& options) {
@@ -90,7 +96,7 @@ SceneInput readSceneArguments(const std::vector<std::string>& arguments, const P
       std::string output = runArgumentCommand(arg, options.commands);
       if (looksLikeOctree(output)) {
         if (arguments.size() > 1) refuseMixing(arg, arguments.size());
-        return fromOctree(readOctree(output, arg), arg, options);
+        return fromOctree(readOctree(output, arg, kRendererRead), arg, options);
       }
       in.scene.readText(std::move(output), arg, inner);
       continue;
@@ -107,7 +113,7 @@ SceneInput readSceneArguments(const std::vector<std::string>& arguments, const P
       if (std::optional<std::string> all = fileStart(path, 0)) {
         if (looksLikeOctree(*all)) {
           if (arguments.size() > 1) refuseMixing(arg, arguments.size());
-          return fromOctree(readOctree(*all, arg), arg, options);
+          return fromOctree(readOctree(*all, arg, kRendererRead), arg, options);
         }
         in.scene.readText(std::move(*all), arg, options);
         continue;
@@ -116,7 +122,7 @@ SceneInput readSceneArguments(const std::vector<std::string>& arguments, const P
     const std::optional<std::string> head = fileStart(path, kSniffBytes);
     if (head && looksLikeOctree(*head)) {
       if (arguments.size() > 1) refuseMixing(arg, arguments.size());
-      return fromOctree(readOctreeFile(path), arg, options);
+      return fromOctree(readOctreeFile(path, kRendererRead), arg, options);
     }
     in.scene.readFile(arg, options);
   }

@@ -105,10 +105,27 @@ int64_t ByteInput::remainingHint() const {
 
 std::vector<uint8_t> ByteInput::readRest() {
   std::vector<uint8_t> out;
-  for (;;) {
+  out.insert(out.end(), buffer_.begin() + pos_, buffer_.begin() + end_);
+  pos_ = end_;
+  // A regular file's size is known: read it into place in one piece rather
+  // than growing the vector (an 80 MB octree would be copied twice over).
+  if (const int64_t hint = remainingHint() + static_cast<int64_t>(out.size()); !memory_ && stream_ && hint > 0) {
+    size_t at = out.size();
+    out.resize(std::max(at, static_cast<size_t>(hint)));
+    while (at < out.size()) {
+      const size_t n = std::fread(out.data() + at, 1, out.size() - at, stream_);
+      if (n == 0) {
+        if (std::ferror(stream_)) throw systemError(name_, "read error");
+        break;
+      }
+      at += n;
+      consumed_ += static_cast<int64_t>(n);
+    }
+    out.resize(at);
+  }
+  while (refill()) {  // whatever else there is (a file that grew, a pipe)
     out.insert(out.end(), buffer_.begin() + pos_, buffer_.begin() + end_);
     pos_ = end_;
-    if (!refill()) break;
   }
   return out;
 }

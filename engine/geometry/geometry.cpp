@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
@@ -16,6 +17,8 @@
 #include "engine/geometry/shapes.h"
 #include "engine/geometry/triangulate.h"
 #include "parser/error.h"
+
+#include <tbb/parallel_for.h>
 
 namespace engine {
 namespace {
@@ -52,13 +55,15 @@ float floatUp(double x) { return std::nextafter(static_cast<float>(x), std::nume
 
 }  // namespace
 
-// One Embree user geometry's primitives of one shape type, with their padded
-// float boxes (computed once at build so the bounds callback is a copy).
+// One Embree user geometry's primitives of one shape type, with their float
+// boxes: each exact box rounded outwards when the shape is added, padded once
+// the scene's size is known, handed to Embree by the bounds callback and
+// freed once Embree has built its tree (32 bytes a primitive, only while
+// building).
 template <class Shape>
 struct ShapeSet {
   std::vector<Shape> shapes;
-  std::vector<Box> boxes;  // exact, world units
-  std::vector<RTCBounds> padded;
+  std::vector<RTCBounds> bounds;
 };
 
 // The built geometry (SceneGeometry::Impl is this; a namespace-level type so
@@ -75,7 +80,8 @@ struct GeometryData {
   MeshPlacements mesh_placements;
   unsigned mesh_geometry = RTC_INVALID_GEOMETRY_ID;
   std::vector<TieKey> tie;  // per scene object
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // exact bounds of the shapes (when `any`)
+  bool any = false;
   Box padded_box{Vec3::Zero(), Vec3::Zero()};
   double size = 0.0;
   std::vector<std::int32_t> sources;
@@ -173,7 +179,7 @@ static_assert(std::is_standard_layout_v<QueryContext> && offsetof(QueryContext, 
 template <class Shape>
 void boundsCallback(const RTCBoundsFunctionArguments* args) {
   const auto& set = *static_cast<const ShapeSet<Shape>*>(args->geometryUserPtr);
-  *args->bounds_o = set.padded[args->primID];
+  *args->bounds_o = set.bounds[args->primID];
 }
 
 template <class Shape, bool kFlat>
@@ -223,12 +229,9 @@ void occludedCallback(const RTCOccludedFunctionNArguments* args) {
 template <class Shape, bool kFlat>
 unsigned attach(RTCDevice device, RTCScene scene, ShapeSet<Shape>& set, const Vec3& pad) {
   if (set.shapes.empty()) return RTC_INVALID_GEOMETRY_ID;
-  set.padded.resize(set.boxes.size());
-  for (std::size_t i = 0; i < set.boxes.size(); ++i) {
-    const Vec3 lo = set.boxes[i].lo - pad, hi = set.boxes[i].hi + pad;
-    set.padded[i] = RTCBounds{floatDown(lo.x()), floatDown(lo.y()), floatDown(lo.z()), 0.0f,
-                              floatUp(hi.x()),   floatUp(hi.y()),   floatUp(hi.z()),   0.0f};
-  }
+  for (RTCBounds& b : set.bounds)
+    b = RTCBounds{floatDown(b.lower_x - pad.x()), floatDown(b.lower_y - pad.y()), floatDown(b.lower_z - pad.z()), 0.0f,
+                  floatUp(b.upper_x + pad.x()),   floatUp(b.upper_y + pad.y()),   floatUp(b.upper_z + pad.z()),   0.0f};
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
   rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned>(set.shapes.size()));
   rtcSetGeometryUserData(geom, &set);
@@ -239,6 +242,90 @@ unsigned attach(RTCDevice device, RTCScene scene, ShapeSet<Shape>& set, const Ve
   const unsigned id = rtcAttachGeometry(scene, geom);
   rtcReleaseGeometry(geom);
   return id;
+}
+
+// What preparing a polygon found, for the messages the builder then gives in
+// object order.
+enum PolygonNote : std::uint8_t {
+  kBadArguments = 1,  // not 3n reals, n >= 3
+  kNoNormal = 2,      // zero area before triangulating
+  kNonPlanar = 4,
+  kNoTriangles = 8,   // zero area after triangulating
+};
+
+// The working memory of preparePolygon, kept from polygon to polygon.
+struct PolygonScratch {
+  std::vector<Vec3> vertices;
+  std::vector<Vec2> flat;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  TriangulationScratch triangulation;
+};
+
+// The most triangles a polygon object can make (room reserved for it).
+std::size_t maxTriangles(const parser::Object& o) {
+  return o.type == parser::Type::polygon && o.reals.size() >= 9 ? o.reals.size() / 3 - 2 : 0;
+}
+
+// A polygon's triangles at `shapes` and their float boxes at `bounds` (at
+// most maxTriangles(o)), with `lo`/`hi` grown to hold them (`any` set);
+// returns how many, and what Radiance would say of it in `notes`. Touches
+// nothing else, so polygons are prepared in parallel.
+std::size_t preparePolygon(const parser::Object& o, std::int32_t index, PolygonScratch& scratch, FlatTriangle* shapes,
+                           RTCBounds* bounds, Vec3& lo, Vec3& hi, bool& any, std::uint8_t& notes) {
+  const auto r = o.reals;
+  if (r.size() < 9 || r.size() % 3) {
+    notes = kBadArguments;
+    return 0;
+  }
+  std::size_t n = r.size() / 3;
+  std::vector<Vec3>& v = scratch.vertices;
+  v.resize(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = Vec3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
+  if (n > 3 && (v[0] - v[n - 1]).squaredNorm() <= kTiny * kTiny) v.resize(--n);  // last == first
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t i = 2; i < n; ++i) sum += (v[i - 1] - v[0]).cross(v[i] - v[0]);
+  const double len = sum.norm();
+  if (!(len > 0.0)) {
+    notes = kNoNormal;  // Radiance warns and the polygon is never hit
+    return 0;
+  }
+  const Vec3 normal = sum / len;
+  // Radiance puts the plane at the mean offset of the vertices.
+  double offset = 0.0;
+  for (const Vec3& p : v) offset += normal.dot(p);
+  offset /= static_cast<double>(n);
+  Vec3 vlo = v[0], vhi = v[0];
+  for (const Vec3& p : v) {
+    vlo = vlo.cwiseMin(p);
+    vhi = vhi.cwiseMax(p);
+  }
+  const double tol = kVertexEps * std::max(std::abs(offset), (vhi - vlo).maxCoeff());
+  bool planar = true;
+  for (const Vec3& p : v) planar &= std::abs(normal.dot(p) - offset) <= tol;
+  notes = n > 3 && !planar ? kNonPlanar : 0;
+
+  // Triangulate in the projection that drops the normal's largest
+  // component, relative to the first vertex to keep km scenes exact.
+  int drop = 0;
+  normal.cwiseAbs().maxCoeff(&drop);
+  const int au = (drop + 1) % 3, av = (drop + 2) % 3;
+  std::vector<Vec2>& flat = scratch.flat;
+  flat.resize(n);
+  for (std::size_t i = 0; i < n; ++i) flat[i] = Vec2(v[i][au] - v[0][au], v[i][av] - v[0][av]);
+  std::vector<std::array<std::uint32_t, 3>>& tris = scratch.triangles;
+  triangulatePolygon(flat, tris, scratch.triangulation);
+  if (tris.empty()) notes |= kNoTriangles;
+  for (std::size_t k = 0; k < tris.size(); ++k) {
+    const Vec3 &a = v[tris[k][0]], &b = v[tris[k][1]], &c = v[tris[k][2]];
+    shapes[k] = makeFlatTriangle(a, b, c, normal, offset, index);
+    const Vec3 blo = a.cwiseMin(b).cwiseMin(c), bhi = a.cwiseMax(b).cwiseMax(c);
+    bounds[k] = RTCBounds{floatDown(blo.x()), floatDown(blo.y()), floatDown(blo.z()), 0.0f,
+                          floatUp(bhi.x()),   floatUp(bhi.y()),   floatUp(bhi.z()),   0.0f};
+    lo = any ? lo.cwiseMin(blo) : blo;
+    hi = any ? hi.cwiseMax(bhi) : bhi;
+    any = true;
+  }
+  return tris.size();
 }
 
 // Reads the scene's surfaces into the shape sets, with Radiance's checks.
@@ -252,13 +339,14 @@ class Builder {
       : scene_(scene), out_(out), tie_(tie), instanced_(instanced), in_octree_(in_octree) {}
 
   void run(std::size_t first, std::size_t end) {
+    preparePolygons(first, end);
     const auto& objects = scene_.objects();
     for (std::size_t i = first; i < end; ++i) {
       const parser::Object& o = objects[i];
       const auto index = static_cast<std::int32_t>(i);
       using parser::Type;
       switch (o.type) {
-        case Type::polygon: polygon(o, index); break;
+        case Type::polygon: polygon(o, i - first); break;
         case Type::sphere: case Type::bubble: sphere(o, index); break;
         case Type::cone: case Type::cup: cone(o, index); break;
         case Type::cylinder: case Type::tube: cylinder(o, index); break;
@@ -267,7 +355,7 @@ class Builder {
         case Type::mesh:
           if (in_octree_)
             fail(o, o.type, "a mesh inside an instanced octree is not supported yet");
-          addMesh(scene_, index, out_.mesh_facets.shapes, out_.mesh_facets.boxes, out_.mesh_placements);
+          mesh(index);
           break;
         case Type::instance:
           if (instanced_) break;
@@ -284,9 +372,55 @@ class Builder {
         }
       }
     }
+    // The polygons' triangles, moved up over the room left by those with
+    // fewer triangles than the most they could have had.
+    out_.triangles.shapes.resize(written_);
+    out_.triangles.bounds.resize(written_);
+    for (const Chunk& c : chunks_) {
+      if (!c.any) continue;
+      out_.lo = out_.any ? out_.lo.cwiseMin(c.lo) : c.lo;
+      out_.hi = out_.any ? out_.hi.cwiseMax(c.hi) : c.hi;
+      out_.any = true;
+    }
   }
 
  private:
+  // Objects a task of preparePolygons takes (and its bounds).
+  static constexpr std::size_t kChunk = 4096;
+  struct Chunk {
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+    bool any = false;
+  };
+
+  // Every polygon of objects [first, end) triangulated, in parallel, each
+  // into room for the most triangles it can make (slot_[i]); its count and
+  // notes kept for polygon() to finish in object order.
+  void preparePolygons(std::size_t first, std::size_t end) {
+    const auto& objects = scene_.objects();
+    const std::size_t count = end - first;
+    slot_.assign(count + 1, 0);
+    for (std::size_t i = 0; i < count; ++i) slot_[i + 1] = slot_[i] + maxTriangles(objects[first + i]);
+    base_ = out_.triangles.shapes.size();
+    written_ = base_;
+    out_.triangles.shapes.resize(base_ + slot_[count]);
+    out_.triangles.bounds.resize(base_ + slot_[count]);
+    made_.assign(count, 0);
+    notes_.assign(count, 0);
+    chunks_.assign((count + kChunk - 1) / kChunk, Chunk{});
+    tbb::parallel_for(std::size_t{0}, chunks_.size(), [&](std::size_t c) {
+      PolygonScratch scratch;
+      Chunk& chunk = chunks_[c];
+      for (std::size_t i = c * kChunk; i < std::min(count, (c + 1) * kChunk); ++i) {
+        const parser::Object& o = objects[first + i];
+        if (o.type != parser::Type::polygon) continue;
+        const std::size_t at = base_ + slot_[i];
+        made_[i] = static_cast<std::uint32_t>(
+            preparePolygon(o, static_cast<std::int32_t>(first + i), scratch, &out_.triangles.shapes[at],
+                           &out_.triangles.bounds[at], chunk.lo, chunk.hi, chunk.any, notes_[i]));
+      }
+    });
+  }
+
   std::string where(const parser::Object& o, parser::Type t) const {
     return scene_.location(o) + ": " + std::string(parser::typeName(t)) + " '" + std::string(o.name) + "'";
   }
@@ -303,57 +437,55 @@ class Builder {
   static Vec3 vec(std::span<const double> r, std::size_t at) { return Vec3(r[at], r[at + 1], r[at + 2]); }
 
   template <class Shape>
-  static void add(ShapeSet<Shape>& set, const Shape& s, const Box& box) {
+  void add(ShapeSet<Shape>& set, const Shape& s, const Box& box) {
     set.shapes.push_back(s);
-    set.boxes.push_back(box);
+    bound(set, box);
   }
 
-  void polygon(const parser::Object& o, std::int32_t index) {
-    const auto r = o.reals;
-    if (r.size() < 9 || r.size() % 3) fail(o, o.type, "bad # arguments");
-    std::size_t n = r.size() / 3;
-    std::vector<Vec3> v(n);
-    for (std::size_t i = 0; i < n; ++i) v[i] = vec(r, 3 * i);
-    if (n > 3 && (v[0] - v[n - 1]).squaredNorm() <= kTiny * kTiny) v.resize(--n);  // last == first
-    Vec3 sum = Vec3::Zero();
-    for (std::size_t i = 2; i < n; ++i) sum += (v[i - 1] - v[0]).cross(v[i] - v[0]);
-    const double len = sum.norm();
-    if (!(len > 0.0)) {
+  // The shape's float box (rounded outwards), and the exact bounds grown.
+  template <class Shape>
+  void bound(ShapeSet<Shape>& set, const Box& box) {
+    set.bounds.push_back(RTCBounds{floatDown(box.lo.x()), floatDown(box.lo.y()), floatDown(box.lo.z()), 0.0f,
+                                   floatUp(box.hi.x()), floatUp(box.hi.y()), floatUp(box.hi.z()), 0.0f});
+    out_.lo = out_.any ? out_.lo.cwiseMin(box.lo) : box.lo;
+    out_.hi = out_.any ? out_.hi.cwiseMax(box.hi) : box.hi;
+    out_.any = true;
+  }
+
+  void mesh(std::int32_t index) {
+    std::vector<Box> boxes;
+    const std::size_t before = out_.mesh_facets.shapes.size();
+    addMesh(scene_, index, out_.mesh_facets.shapes, boxes, out_.mesh_placements);
+    out_.mesh_facets.bounds.reserve(before + boxes.size());
+    for (const Box& b : boxes) bound(out_.mesh_facets, b);
+  }
+
+
+  // Polygon `k` of the range preparePolygons() took: its messages, and its
+  // triangles moved to follow the previous polygon's.
+  void polygon(const parser::Object& o, std::size_t k) {
+    const std::uint8_t notes = notes_[k];
+    if (notes & kBadArguments) fail(o, o.type, "bad # arguments");
+    if (notes & kNoNormal) {
       warn(o, o.type, "zero area");  // Radiance warns and the polygon is never hit
       return;
     }
-    const Vec3 normal = sum / len;
-    // Radiance puts the plane at the mean offset of the vertices.
-    double offset = 0.0;
-    for (const Vec3& p : v) offset += normal.dot(p);
-    offset /= static_cast<double>(n);
-    Vec3 lo = v[0], hi = v[0];
-    for (const Vec3& p : v) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    const double tol = kVertexEps * std::max(std::abs(offset), (hi - lo).maxCoeff());
-    bool planar = true;
-    for (const Vec3& p : v) planar &= std::abs(normal.dot(p) - offset) <= tol;
-    if (n > 3 && !planar) warn(o, o.type, "non-planar vertex");
-
-    // Triangulate in the projection that drops the normal's largest
-    // component, relative to the first vertex to keep km scenes exact.
-    int drop = 0;
-    normal.cwiseAbs().maxCoeff(&drop);
-    const int au = (drop + 1) % 3, av = (drop + 2) % 3;
-    std::vector<Vec2> flat(n);
-    for (std::size_t i = 0; i < n; ++i) flat[i] = Vec2(v[i][au] - v[0][au], v[i][av] - v[0][av]);
-    const auto tris = triangulatePolygon(flat);
-    if (tris.empty()) {
+    if (notes & kNonPlanar) warn(o, o.type, "non-planar vertex");
+    if (notes & kNoTriangles) {
       warn(o, o.type, "zero area");
       return;
     }
-    for (const auto& t : tris) {
-      const Vec3 &a = v[t[0]], &b = v[t[1]], &c = v[t[2]];
-      add(out_.triangles, makeFlatTriangle(a, b, c, normal, offset, index),
-          Box{a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)});
+    const std::size_t from = base_ + slot_[k], n = made_[k];
+    if (from != written_) {
+      auto& set = out_.triangles;
+      std::copy(set.shapes.begin() + static_cast<std::ptrdiff_t>(from),
+                set.shapes.begin() + static_cast<std::ptrdiff_t>(from + n),
+                set.shapes.begin() + static_cast<std::ptrdiff_t>(written_));
+      std::copy(set.bounds.begin() + static_cast<std::ptrdiff_t>(from),
+                set.bounds.begin() + static_cast<std::ptrdiff_t>(from + n),
+                set.bounds.begin() + static_cast<std::ptrdiff_t>(written_));
     }
+    written_ += n;
   }
 
   void sphere(const parser::Object& o, std::int32_t index) {
@@ -436,16 +568,13 @@ class Builder {
   std::vector<TieKey>& tie_;
   bool instanced_;
   bool in_octree_;
+  // preparePolygons()' results for polygon().
+  std::vector<std::size_t> slot_;    // per object of the range, and one more
+  std::vector<std::uint32_t> made_;  // triangles made
+  std::vector<std::uint8_t> notes_;  // PolygonNote bits
+  std::vector<Chunk> chunks_;
+  std::size_t base_ = 0, written_ = 0;
 };
-
-template <class Shape>
-void growBounds(const ShapeSet<Shape>& set, Vec3& lo, Vec3& hi, bool& any) {
-  for (const Box& b : set.boxes) {
-    lo = any ? lo.cwiseMin(b.lo) : b.lo;
-    hi = any ? hi.cwiseMax(b.hi) : b.hi;
-    any = true;
-  }
-}
 
 }  // namespace
 
@@ -459,16 +588,6 @@ SceneGeometry SceneGeometry::build(const InstancedScene& scene) { return buildFr
 
 namespace {
 
-bool growAll(const GeometryData& g, Vec3& lo, Vec3& hi) {
-  bool any = false;
-  growBounds(g.triangles, lo, hi, any);
-  growBounds(g.spheres, lo, hi, any);
-  growBounds(g.cones, lo, hi, any);
-  growBounds(g.rings, lo, hi, any);
-  growBounds(g.mesh_facets, lo, hi, any);
-  return any;
-}
-
 bool hasShapes(const GeometryData& g) {
   return !g.triangles.shapes.empty() || !g.spheres.shapes.empty() || !g.cones.shapes.empty() ||
          !g.rings.shapes.empty() || !g.mesh_facets.shapes.empty();
@@ -481,9 +600,22 @@ double padFor(const Vec3& lo, const Vec3& hi) {
   return 1e-6 * reach + 1e-9;
 }
 
+// Embree has read the boxes once its tree is built (a static scene is never
+// built again).
+void releaseBounds(GeometryData& g) {
+  g.triangles.bounds = {};
+  g.spheres.bounds = {};
+  g.cones.bounds = {};
+  g.rings.bounds = {};
+  g.mesh_facets.bounds = {};
+}
+
 RTCScene newShapeScene(RTCDevice device, GeometryData& g, const Vec3& pad) {
   RTCScene scene = rtcNewScene(device);
   rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  // Embree's binned SAH build. Its Morton build (low) starts a million
+  // random triangles up in about 0.3 s less CPU time but traces them some 60%
+  // slower (bench/octree_startup_bench.sh's scene lit, -ab 1): not worth it.
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
   attach<FlatTriangle, true>(device, scene, g.triangles, pad);
   attach<Sphere, false>(device, scene, g.spheres, pad);
@@ -513,13 +645,12 @@ SceneGeometry SceneGeometry::buildFrom(const parser::Scene& scene, const Instanc
   Impl& m = *g.impl_;
   m.tie.resize(scene.objects().size());
   Builder(scene, m, m.tie, instanced != nullptr).run(0, scene.sceneObjectCount());
-  bool any = growAll(m, m.lo, m.hi);
+  bool any = m.any;
 
   if (instanced) {
     for (const InstancedOctree& oct : instanced->octrees()) {
       auto o = std::make_unique<GeometryData>();
       Builder(scene, *o, m.tie, true, true).run(static_cast<std::size_t>(oct.first), static_cast<std::size_t>(oct.end));
-      growAll(*o, o->lo, o->hi);
       m.warnings.insert(m.warnings.end(), o->warnings.begin(), o->warnings.end());
       m.octrees.push_back(std::move(o));
     }
@@ -559,6 +690,7 @@ SceneGeometry SceneGeometry::buildFrom(const parser::Scene& scene, const Instanc
     if (!hasShapes(o)) continue;
     o.scene = newShapeScene(m.device, o, Vec3::Constant(octree_pad[k]));
     rtcCommitScene(o.scene);
+    releaseBounds(o);
   }
   m.scene = newShapeScene(m.device, m, pad);
   for (std::size_t k = 0; k < m.placements.size(); ++k) {
@@ -572,6 +704,7 @@ SceneGeometry SceneGeometry::buildFrom(const parser::Scene& scene, const Instanc
     m.placement_of_geometry[id] = static_cast<std::int32_t>(k);
   }
   rtcCommitScene(m.scene);
+  releaseBounds(m);
   if (rtcGetDeviceError(m.device) != RTC_ERROR_NONE) throw std::runtime_error("Embree could not build the scene");
   return g;
 }

@@ -51,26 +51,18 @@ FlatTriangle makeFlatTriangle(const Vec3& a, const Vec3& b, const Vec3& c, const
   t.axis_u = static_cast<std::uint8_t>((drop + 1) % 3);
   t.axis_v = static_cast<std::uint8_t>((drop + 2) % 3);
   const Vec3* v[3] = {&a, &b, &c};
-  auto uv = [&](const Vec3& p) { return std::pair<double, double>((p)[t.axis_u], (p)[t.axis_v]); };
-  const auto [au, av] = uv(a);
-  const auto [bu, bv] = uv(b);
-  const auto [cu, cv] = uv(c);
-  const double flip = ((bu - au) * (cv - av) - (bv - av) * (cu - au)) < 0.0 ? -1.0 : 1.0;
   for (int k = 0; k < 3; ++k) {
-    auto p = uv(*v[k]);
-    auto q = uv(*v[(k + 1) % 3]);
-    double sign = flip;
+    t.u[k] = (*v[k])[t.axis_u];
+    t.v[k] = (*v[k])[t.axis_v];
+  }
+  const bool flip = ((t.u[1] - t.u[0]) * (t.v[2] - t.v[0]) - (t.v[1] - t.v[0]) * (t.u[2] - t.u[0])) < 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const int j = (k + 1) % 3;
     // Canonical direction: from the lexicographically smaller end, so the
     // neighbouring triangle computes the very same products.
-    if (q < p) {
-      std::swap(p, q);
-      sign = -flip;
-    }
-    t.x0[k] = p.first;
-    t.y0[k] = p.second;
-    t.dx[k] = q.first - p.first;
-    t.dy[k] = q.second - p.second;
-    t.sign[k] = sign;
+    const bool swap = std::pair(t.u[j], t.v[j]) < std::pair(t.u[k], t.v[k]);
+    if (swap) t.swapped |= static_cast<std::uint8_t>(1u << k);
+    if (swap != flip) t.negative |= static_cast<std::uint8_t>(1u << k);
   }
   return t;
 }
@@ -82,8 +74,12 @@ bool intersect(const FlatTriangle& s, const Vec3& o, const Vec3& d, double t_lo,
   if (!(t > t_lo && t < t_hi)) return false;
   const double u = o[s.axis_u] + t * d[s.axis_u];
   const double v = o[s.axis_v] + t * d[s.axis_v];
-  for (int k = 0; k < 3; ++k)
-    if (s.sign[k] * (s.dx[k] * (v - s.y0[k]) - s.dy[k] * (u - s.x0[k])) < 0.0) return false;
+  for (int k = 0; k < 3; ++k) {
+    int p = k, q = (k + 1) % 3;
+    if (s.swapped & (1u << k)) std::swap(p, q);
+    const double e = (s.u[q] - s.u[p]) * (v - s.v[p]) - (s.v[q] - s.v[p]) * (u - s.u[p]);
+    if ((s.negative & (1u << k)) ? e > 0.0 : e < 0.0) return false;
+  }
   hit.t = t;
   hit.normal_world = s.normal_world;
   return true;

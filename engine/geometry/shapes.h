@@ -24,11 +24,17 @@ struct ShapeHit {
 struct FlatTriangle {
   Vec3 normal_world;    // the polygon's unit normal
   double offset = 0.0;  // plane: normal . x == offset
-  // Edge k: sign * (dx * (v - y0) - dy * (u - x0)) >= 0 on the inside,
-  // in the polygon's projection plane (coordinates axis_u, axis_v).
-  double x0[3], y0[3], dx[3], dy[3], sign[3];
+  // The corners in the polygon's projection plane (coordinates axis_u,
+  // axis_v). Edge k runs from corner k to corner k + 1, evaluated from its
+  // lexicographically smaller end p to the other q as
+  //   sign * ((q.u - p.u) * (v - p.v) - (q.v - p.v) * (u - p.u)) >= 0 inside,
+  // the differences taken at each test: 88 bytes a triangle rather than the
+  // 176 that stored differences took, for the same products bit for bit.
+  double u[3], v[3];
   std::int32_t object = -1;
   std::uint8_t axis_u = 0, axis_v = 1;
+  std::uint8_t swapped = 0;   // bit k: edge k starts at corner k + 1 (the smaller end)
+  std::uint8_t negative = 0;  // bit k: edge k's sign is -1
 };
 
 struct Sphere {

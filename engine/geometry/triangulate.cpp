@@ -22,8 +22,16 @@ double signedArea2(std::span<const Vec2> points) {
 
 std::vector<std::array<std::uint32_t, 3>> triangulatePolygon(std::span<const Vec2> points) {
   std::vector<std::array<std::uint32_t, 3>> triangles;
+  TriangulationScratch scratch;
+  triangulatePolygon(points, triangles, scratch);
+  return triangles;
+}
+
+void triangulatePolygon(std::span<const Vec2> points, std::vector<std::array<std::uint32_t, 3>>& triangles,
+                        TriangulationScratch& scratch) {
+  triangles.clear();
   const auto n = static_cast<std::uint32_t>(points.size());
-  if (n < 3) return triangles;
+  if (n < 3) return;
   triangles.reserve(n - 2);
 
   // Tolerances relative to the outline's size, so that millimetre and
@@ -38,7 +46,10 @@ std::vector<std::array<std::uint32_t, 3>> triangulatePolygon(std::span<const Vec
   const double same_eps2 = (1e-9 * extent) * (1e-9 * extent);  // squared distance: "the same point"
 
   // Doubly linked ring of the live vertices, walked counter-clockwise.
-  std::vector<std::uint32_t> next(n), prev(n);
+  std::vector<std::uint32_t>& next = scratch.next;
+  std::vector<std::uint32_t>& prev = scratch.prev;
+  next.resize(n);
+  prev.resize(n);
   const bool reversed = signedArea2(points) < 0.0;
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t after = (i + 1) % n, before = (i + n - 1) % n;
@@ -67,6 +78,21 @@ std::vector<std::array<std::uint32_t, 3>> triangulatePolygon(std::span<const Vec
     return true;
   };
 
+  // A triangle whose three corners all turn left takes the fan below (its
+  // exterior angles, each in (0, pi), make one full turn): the same single
+  // triangle, without the three atan2 of the turning sum (a scene of a
+  // million triangles spends a tenth of a second on those).
+  if (n == 3) {
+    bool left = true;
+    for (std::uint32_t i = 0; i < n && left; ++i)
+      left = cross2(points[i] - points[prev[i]], points[next[i]] - points[i]) > 0.0;
+    if (left) {
+      const std::uint32_t v = next[next[0]];
+      if (orient(0, prev[v], v) > 0.0) triangles.push_back({0, prev[v], v});
+      return;
+    }
+  }
+
   // Convex outlines (the common case, and large ones such as many-sided
   // circles) as a fan: O(n) instead of ear clipping's O(n^2). Convex means no
   // right turn and one full turn in total (a star has only left turns too).
@@ -84,7 +110,7 @@ std::vector<std::array<std::uint32_t, 3>> triangulatePolygon(std::span<const Vec
       // sides the ones at vertex 0 are legitimately tiny.
       for (std::uint32_t v = next[next[0]]; v != 0; v = next[v])
         if (orient(0, prev[v], v) > 0.0) triangles.push_back({0, prev[v], v});
-      return triangles;
+      return;
     }
   }
 
@@ -128,7 +154,6 @@ std::vector<std::array<std::uint32_t, 3>> triangulatePolygon(std::span<const Vec
       misses = 0;
     }
   }
-  return triangles;
 }
 
 }  // namespace engine

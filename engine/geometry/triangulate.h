@@ -23,6 +23,15 @@ using rad::Vec2;
 // still terminate and give a best-effort cover.
 std::vector<std::array<std::uint32_t, 3>> triangulatePolygon(std::span<const Vec2> points);
 
+// The same into `triangles` (cleared first), with working memory the caller
+// keeps from one polygon to the next: a scene of a million triangles then
+// costs no allocation per polygon.
+struct TriangulationScratch {
+  std::vector<std::uint32_t> next, prev;
+};
+void triangulatePolygon(std::span<const Vec2> points, std::vector<std::array<std::uint32_t, 3>>& triangles,
+                        TriangulationScratch& scratch);
+
 // Twice the signed area of the 2D outline (positive when counter-clockwise).
 double signedArea2(std::span<const Vec2> points);
 

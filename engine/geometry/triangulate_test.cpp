@@ -105,5 +105,28 @@ TEST(Triangulate, DegenerateGivesNothing) {
   EXPECT_TRUE(triangulatePolygon(std::vector<Vec2>{{0, 0}, {1, 0}}).empty());
 }
 
+// Working memory kept from one outline to the next (of other sizes) leaves
+// nothing behind: each gives the triangles a fresh triangulation gives.
+// Triangles either way round (the fast path of three left turns), a
+// sliver, straight and repeated corners, a concave outline, a square.
+TEST(Triangulate, ScratchGivesTheSameTriangles) {
+  const std::vector<std::vector<Vec2>> outlines = {
+      {{0, 0}, {1, 0}, {0, 1}},
+      {{0, 0}, {0, 1}, {1, 0}},
+      {{0, 0}, {1e6, 1e-7}, {2e6, 0}},
+      {{0, 0}, {1, 0}, {2, 0}},
+      {{0, 0}, {1, 1}, {1, 1}},
+      {{0, 0}, {4, 0}, {4, 4}, {2, 1}, {0, 4}},
+      {{0, 0}, {1, 0}, {1, 1}, {0, 1}},
+      {{5, 5}, {5, 6}, {3, 5}},
+  };
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  TriangulationScratch scratch;
+  for (const auto& p : outlines) {
+    triangulatePolygon(p, triangles, scratch);
+    EXPECT_EQ(triangles, triangulatePolygon(p)) << p.size() << " corners from (" << p[0].x() << ", " << p[0].y() << ")";
+  }
+}
+
 }  // namespace
 }  // namespace engine
