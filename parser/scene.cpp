@@ -387,8 +387,8 @@ std::uint32_t Scene::addIndexedSource(const std::string& where) {
 }
 
 void Scene::appendIndexed(const IndexedObject& object, std::uint32_t source, std::uint32_t number) {
-  static const ParseOptions kNone;  // indexed objects run no commands and read no files
-  SceneBuilder(*this, kNone).addIndexed(object, source, number);
+  static const ParseOptions none;  // indexed objects run no commands and read no files
+  SceneBuilder(*this, none).addIndexed(object, source, number);
 }
 
 void Scene::reserve(std::size_t objects) { objects_.reserve(objects); }
