@@ -108,9 +108,9 @@ fi
 
 if [ "${CAPICT_NO_SANITIZE:-0}" != "1" ]; then
   section "sanitizer build (ASan+UBSan) and tests"
-  # Line tables only (-g1): enough for the sanitizers' stack traces, and the
-  # build is a good part of CI's time.
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+  # -O1 and line tables only (-g1): enough for the sanitizers and their stack
+  # traces, and this build is the largest part of CI's time.
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DCAPICT_SANITIZE=ON -DCAPICT_BENCH=OFF >/dev/null
   cmake --build build-asan -j"$jobs"
   # The slow conformance renders (label "slow") run in the release pass only.

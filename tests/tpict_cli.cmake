@@ -7,4 +7,8 @@ if(CAPICT_BASH AND TARGET tpict AND TARGET apict AND TARGET capict AND TARGET ge
                      $<TARGET_FILE_DIR:tpict> $<TARGET_FILE:getinfo> ${CAPICT_SHARED_DIR})
     set_tests_properties(tpict.${case} PROPERTIES TIMEOUT 300)
   endforeach()
+  # Fifteen renders with the cache, at three thread counts: 11 s in release,
+  # 70 s under the sanitizers, where the ambient unit tests cover the same
+  # code. The release pass runs it.
+  set_tests_properties(tpict.ambient_threads PROPERTIES LABELS slow)
 endif()
