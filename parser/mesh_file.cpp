@@ -295,7 +295,10 @@ std::int32_t encodeDirection(const std::array<double, 3>& unit) {
   for (std::size_t i = 0; i < 3; ++i) {
     if (unit[i] < 0) code |= kNegX << i;
     // A fused multiply-add, as Radiance's build (-mfma) compiles it.
-    c[i] = static_cast<int>(std::fma(std::abs(unit[i]), kDirScale, .5));
+    // A corrupt file's NaN or huge component would make the conversion
+    // undefined; a unit vector's components are at most 1.
+    const double a = std::isnan(unit[i]) ? 0.0 : std::min(std::abs(unit[i]), 1.0);
+    c[i] = static_cast<int>(std::fma(a, kDirScale, .5));
   }
   if (!(c[0] | c[1] | c[2])) return 0;
   // The first fraction is the smaller of x and y; the second the smaller of
