@@ -21,6 +21,7 @@ constexpr std::array kSupported{
     Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
     Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
     Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
+    Type::plastic2, Type::metal2, Type::trans2, Type::ashik2,
 };
 
 // The colour in real arguments first .. first + 2.
@@ -114,6 +115,12 @@ MaterialParams decode(const parser::Scene& scene, const parser::Object& o, Funct
       return decodeFunction(scene, o, functions);
     case Type::BRTDfunc:
       return decodeBrtdf(scene, o, functions);
+    case Type::plastic2:
+    case Type::metal2:
+    case Type::trans2:
+      return decodeAniso(scene, o, functions);
+    case Type::ashik2:
+      return decodeAshik(scene, o, functions);
     case Type::plastic:
     case Type::metal:
     case Type::trans: {
@@ -202,6 +209,7 @@ bool isTransparent(const MaterialParams& m) {
   if (std::holds_alternative<GlassMaterial>(m)) return true;
   if (const auto* n = std::get_if<NormalMaterial>(&m)) return n->has_transmission;
   if (const auto* b = std::get_if<BrtdfMaterial>(&m)) return b->transparent;
+  if (const auto* a = std::get_if<AnisoMaterial>(&m)) return a->kind == AnisoMaterial::Kind::trans;
   return false;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/ray.h"
+#include "engine/shading/anisotropic.h"
 #include "engine/shading/pattern.h"
 #include "parser/scene.h"
 #include "rad/color.h"
@@ -99,7 +100,7 @@ struct BrtdfMaterial {
 };
 
 using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
-                                    FunctionMaterial, BrtdfMaterial>;
+                                    FunctionMaterial, BrtdfMaterial, AnisoMaterial, AshikMaterial>;
 
 // The decoded material of every scene object: material objects (and aliases
 // standing for one) have theirs, every other object std::monostate. Only

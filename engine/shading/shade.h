@@ -149,6 +149,17 @@ class RayEngine {
                        const Path& path, Sampler& sampler, const Split* split) const;
   Result shadeBrtdf(const BrtdfMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                     const Path& path, Sampler& sampler, const Split* split) const;
+  // The anisotropic materials (aniso_material.cpp, ashik_material.cpp).
+  struct AnisoHit;
+  struct AshikHit;
+  Result shadeAniso(const AnisoMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                    const Path& path, Sampler& sampler, const Split* split) const;
+  void anisoGlossy(const AnisoHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
+  static rad::Color anisoSourceCoefficient(const AnisoHit& n, const Vec3& l, double omega, double source_jitter);
+  Result shadeAshik(const AshikMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                    const Path& path, Sampler& sampler, const Split* split) const;
+  void ashikGlossy(const AshikHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
+  static rad::Color ashikSourceCoefficient(const AshikHit& n, const Vec3& l, double omega);
 
   // One specular child ray of component `id` at `hit` (glass's, BRTDfunc's,
   // plastic's pure reflection and transmission): notes the coefficient and,
