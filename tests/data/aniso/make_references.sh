@@ -2,7 +2,8 @@
 # Renders the reference pictures of tests/aniso_conformance_test.cpp with
 # real Radiance (rpict, oconv on PATH; RAYPATH holding Radiance's own
 # library, for rayinit.cal) and prints rpict's agreement with itself under
-# other random numbers (-u+), the figure the test's pass marks come from.
+# other random numbers (-u+), three times: the lowest is the figure the
+# test's pass marks come from.
 # Usage: RAYPATH=.:/path/to/radiance/lib ./make_references.sh [capict build dir]
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -14,7 +15,10 @@ for scene in $(cat scenes.txt); do
   # copies from it does not change from run to run.
   oconv "$scene.rad" > "$scene.oct"
   [ -e "${scene}_rpict.hdr" ] || rpict $view $render "$scene.oct" > "${scene}_rpict.hdr"
-  rpict $view $render -u+ "$scene.oct" > "/tmp/${scene}_u.$$.hdr"
-  echo "$scene: rpict -u+ against rpict: $("$build/pcompare/pcompare" "/tmp/${scene}_u.$$.hdr" "${scene}_rpict.hdr" | head -1)"
+  for run in 1 2 3; do
+    rpict $view $render -u+ "$scene.oct" > "/tmp/${scene}_u.$$.hdr"
+    echo "$scene: rpict -u+ against rpict ($run): $("$build/pcompare/pcompare" "/tmp/${scene}_u.$$.hdr" "${scene}_rpict.hdr" | head -1)"
+    sleep 1  # -u+ seeds from the clock
+  done
   rm -f "$scene.oct" "/tmp/${scene}_u.$$.hdr"
 done
