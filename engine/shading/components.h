@@ -22,14 +22,18 @@ namespace engine {
 // part (their brdf is evaluated towards light sources only, in `direct`; no
 // specular rays), and BRTDfunc, the coated glazing of Radiance's glaze, as
 // glass: what it lets through is glass_transmission and its reflection
-// glass_reflection.
+// glass_reflection. The anisotropic materials split as their isotropic
+// relatives: plastic2, metal2 and trans2 as plastic, metal and trans, ashik2
+// as plastic (their ambient parts indirect_diffuse, their sampled specular
+// rays, which are always rough, indirect_glossy, their parts towards light
+// sources direct); none has pure specular rays.
 enum class ComponentId : std::uint8_t {
   direct,              // light sources (virtual ones included) and emission; function materials' brdf
   mirror,              // mirror reflection
   glass_transmission,  // light through glass, and BRTDfunc's transmission ray
   indirect_diffuse,    // ambient light reflected and transmitted (the -av term at -ab 0), function materials' too
   indirect_specular,   // pure specular reflection and transmission rays of plastic, metal, trans
-  indirect_glossy,     // rough specular rays
+  indirect_glossy,     // rough specular rays (the anisotropic materials' too)
   glass_reflection,    // light reflected by glass, and BRTDfunc's reflection ray
   count,
 };
