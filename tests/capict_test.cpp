@@ -220,6 +220,48 @@ pd sphere databall 0 0 4 3.3 2.2 1.2 .3
   }
 }
 
+// dielectric and interface split as glass: their reflection is the
+// breakable glass_reflection, what is seen through them glass_transmission
+// in the direct pass. A glass of water (dielectric glass, interface between
+// glass and water, a textured and tinted water surface), a prism reflecting
+// totally and a Hartmann crystal: every spacing 1 still gives tpict's
+// picture, and the reflections are in their buffer.
+TEST_F(Capict, DielectricsEverySpacingOneEqualsTpict) {
+  write("d.cal", "wave_x = .05*sin(Px*40);\nwave_y = .05*cos(Py*40);\nwave_z = 0;\ntint_g = .6 + .4*sin(Px*20)^2;\n");
+  write("d.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void light panel 0 0 3 20 20 20
+void dielectric glass 0 0 5 .85 .9 .88 1.5 0
+void interface glasswater 0 0 8 .85 .9 .88 1.5 .6 .8 .9 1.33
+void texfunc ripples 4 wave_x wave_y wave_z d.cal
+0
+0
+ripples colorfunc tint 4 1 tint_g 1 d.cal
+0
+0
+tint dielectric water 0 0 5 .6 .8 .9 1.33 0
+void dielectric crystal 0 0 5 .6 .8 .95 1.5 20
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+glass cylinder outer 0 0 7 2 2 .01 2 2 1 .4
+glass ring bottom 0 0 8 2 2 .01 0 0 -1 0 .4
+glass ring rim 0 0 8 2 2 1 0 0 1 .36 .4
+glass tube inner 0 0 7 2 2 .7 2 2 1 .36
+glasswater tube wet 0 0 7 2 2 .06 2 2 .7 .36
+glasswater ring wetbottom 0 0 8 2 2 .06 0 0 1 0 .36
+water ring surface 0 0 8 2 2 .7 0 0 1 0 .36
+crystal sphere ball 0 0 4 1 2.4 .5 .4
+!genprism crystal prism 3 0 0 .3 .3 .6 0 -l 0 0 .7 | xform -rx 90 -t 2.8 2.2 0
+)");
+  const std::string ambient = "-ab 0 -av .05 .05 .05";
+  const rad::Picture t = render("tpict", ambient, "d.rad");
+  const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1 -oe d.exr", "d.rad");
+  ASSERT_EQ(t.pixels.size(), c.pixels.size());
+  EXPECT_TRUE(bytes(t) == bytes(c));
+  double sum = 0;
+  for (const auto& p : rad::readExrFile((dir_ / "d.exr").string(), "glass_reflection").pixels) sum += p[1];
+  EXPECT_GT(sum, 0.0);
+}
+
 // Narrow white plastic strips, 2-3 cells wide, between the corners of the
 // indirect pass (spacing 8), against nothing, in front of a mirror (which has
 // no breakable component) and in front of glass (which has only its

@@ -22,15 +22,18 @@ namespace engine {
 // part (their brdf is evaluated towards light sources only, in `direct`; no
 // specular rays), and BRTDfunc, the coated glazing of Radiance's glaze, as
 // glass: what it lets through is glass_transmission and its reflection
-// glass_reflection.
+// glass_reflection. dielectric and interface split as glass too: the
+// refracted ray is glass_transmission (in the direct pass: what a curved
+// solid shows through it changes too fast to interpolate), the reflected
+// ray glass_reflection (breakable).
 enum class ComponentId : std::uint8_t {
   direct,              // light sources (virtual ones included) and emission; function materials' brdf
   mirror,              // mirror reflection
-  glass_transmission,  // light through glass, and BRTDfunc's transmission ray
+  glass_transmission,  // light through glass, BRTDfunc's transmission ray, dielectric's refracted ray
   indirect_diffuse,    // ambient light reflected and transmitted (the -av term at -ab 0), function materials' too
   indirect_specular,   // pure specular reflection and transmission rays of plastic, metal, trans
   indirect_glossy,     // rough specular rays
-  glass_reflection,    // light reflected by glass, and BRTDfunc's reflection ray
+  glass_reflection,    // light reflected by glass, BRTDfunc's and dielectric's reflection ray
   count,
 };
 inline constexpr int kComponentCount = static_cast<int>(ComponentId::count);

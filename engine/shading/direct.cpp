@@ -136,14 +136,23 @@ void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, 
     const Ray ray = rayFrom(point, c.dir_world);
     ray_count_.add();
     bool blocked = false;
-    if (const auto hit = intersect_(ray); hit && (hit->object != source.object || (source.flags & kSrcVirtual))) {
+    const auto hit = intersect_(ray);
+    if (hit && (hit->object != source.object || (source.flags & kSrcVirtual))) {
       // Something else first (or a mirror relaying an image): follow the
       // shadow ray through whatever lets it pass.
-      const Result r = shadeHit(ray, *hit, shadow, sampler, nullptr);
+      Result r = shadeHit(ray, *hit, shadow, sampler, nullptr);
+      participate(r, shadow, hit->t, nullptr);
       if (meanChannel(r.color) <= kTiny)
         blocked = true;
       else
         c.value = mul(r.color, c.coef);
+    } else if (maxChannel(shadow.extinction) > 0) {
+      // Straight to the source through an absorbing medium (a point inside
+      // a dielectric lit by a source inside it too).
+      Result r{c.value};
+      participate(r, shadow, hit ? hit->t : kHuge, nullptr);
+      c.value = r.color;
+      blocked = meanChannel(r.color) <= kTiny;
     }
     if (!blocked) {
       accum.add(ComponentId::direct, c.value);

@@ -21,6 +21,7 @@ constexpr std::array kSupported{
     Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
     Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
     Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
+    Type::dielectric, Type::interface,
 };
 
 // The colour in real arguments first .. first + 2.
@@ -103,6 +104,32 @@ BrtdfMaterial decodeBrtdf(const parser::Scene& scene, const parser::Object& o, F
   return m;
 }
 
+// dielectric: 0, 0, 5 red green blue n hartmann; interface: 0, 0, 8 red1
+// green1 blue1 n1 red2 green2 blue2 n2 (medium 1 inside). Radiance accepts
+// any index and renders nonsense for one <= 0 (rays bent backwards, an
+// infinite Fresnel ratio): refused here.
+DielectricMaterial decodeDielectric(const parser::Scene& scene, const parser::Object& o) {
+  const bool interface = o.type == Type::interface;
+  if (!o.strings.empty() || o.reals.size() != (interface ? 8u : 5u))
+    fail(scene, o, "bad number of arguments");
+  DielectricMaterial m;
+  m.interface = interface;
+  m.inside = colorOf(o);
+  const auto positive = [&](double n, const char* what) {
+    if (!(n > 0) || !std::isfinite(n)) fail(scene, o, std::string(what) + " must be positive, not " + std::to_string(n));
+  };
+  positive(o.reals[3], interface ? "the inside refractive index" : "the refractive index");
+  if (interface) {
+    m.outside = colorOf(o, 4);
+    positive(o.reals[7], "the outside refractive index");
+    m.index = o.reals[3] / o.reals[7];
+  } else {
+    m.index = o.reals[3] + o.reals[4] / 500.0;
+    positive(m.index, "the refractive index with the Hartmann constant (n + h/500)");
+  }
+  return m;
+}
+
 MaterialParams decode(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
   switch (o.type) {
     case Type::plasfunc:
@@ -139,6 +166,9 @@ MaterialParams decode(const parser::Scene& scene, const parser::Object& o, Funct
         for (int i = 0; i < 3; ++i) m.transmissivity[i] = std::max(m.transmissivity[i], 1e-15f);
       return m;
     }
+    case Type::dielectric:
+    case Type::interface:
+      return decodeDielectric(scene, o);
     case Type::mirror: {
       if (o.reals.size() != 3) fail(scene, o, "bad number of arguments");
       return MirrorMaterial{colorOf(o), alternateOf(scene, o)};
@@ -199,7 +229,7 @@ MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& funct
 }
 
 bool isTransparent(const MaterialParams& m) {
-  if (std::holds_alternative<GlassMaterial>(m)) return true;
+  if (std::holds_alternative<GlassMaterial>(m) || std::holds_alternative<DielectricMaterial>(m)) return true;
   if (const auto* n = std::get_if<NormalMaterial>(&m)) return n->has_transmission;
   if (const auto* b = std::get_if<BrtdfMaterial>(&m)) return b->transparent;
   return false;

@@ -34,6 +34,22 @@ struct GlassMaterial {
   bool opaque = false;         // all transmissivities <= 1e-15: blocks shadow rays
 };
 
+// dielectric and interface (Radiance's m_dielectric): a boundary between two
+// media, each with its transmission per unit distance (Radiance's
+// primaries; 1 is clear). `inside` is the medium behind the surface normal,
+// `outside` (interface only; a dielectric's outside is the surrounding
+// medium the ray already travels in) the one in front of it. `index` is the
+// inside's refractive index over the outside's: a dielectric's n + h/500
+// (Hartmann's formula at Radiance's mean wavelength of 500 nm), an
+// interface's n1/n2. Radiance's dispersion (its DISPERSE build option) is
+// not modelled: the CMake build of Radiance does not enable it either.
+struct DielectricMaterial {
+  rad::Color inside;
+  rad::Color outside;
+  double index = 1.0;
+  bool interface = false;
+};
+
 // How a material's optional alternate (illum, mirror: 1 string) is set.
 inline constexpr std::int32_t kNoAlternate = -2;   // no string argument
 inline constexpr std::int32_t kVoidAlternate = -1; // the string is "void"
@@ -99,7 +115,7 @@ struct BrtdfMaterial {
 };
 
 using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
-                                    FunctionMaterial, BrtdfMaterial>;
+                                    FunctionMaterial, BrtdfMaterial, DielectricMaterial>;
 
 // The decoded material of every scene object: material objects (and aliases
 // standing for one) have theirs, every other object std::monostate. Only

@@ -99,16 +99,42 @@ ComponentSample RayEngine::shadeComponents(const PrimaryHit& first, ComponentMas
   ComponentSample out;
   const Split s{&out.radiance, &out.coefficient, mask & kAllComponents, nullptr, nullptr, &out.variance};
   Sampler sampler = first.sampler;
-  shadeHit(first.ray, first.hit, primaryPath(first.travelled), sampler, &s);
+  const Path path = primaryPath(first.travelled);
+  Result r = shadeHit(first.ray, first.hit, path, sampler, &s);
+  participate(r, path, first.hit.t, &s);  // as traceRay() would (an interface seen from its outside's medium)
   out.coefficient[static_cast<std::size_t>(ComponentId::direct)] = {1.f, 1.f, 1.f};
   return out;
 }
 
 RayEngine::Result RayEngine::traceRay(const Ray& ray, const Path& path, Sampler& sampler, const Split* split) const {
   ray_count_.add();
-  if (const auto hit = intersect_(ray)) return shadeHit(ray, *hit, path, sampler, split);
+  if (const auto hit = intersect_(ray)) {
+    Result r = shadeHit(ray, *hit, path, sampler, split);
+    participate(r, path, hit->t, split);
+    return r;
+  }
   if (std::isfinite(ray.tmax)) return {};  // stopped by the aft clipping plane (-va): black, not the sky
-  return escape(ray, path, sampler, split);
+  Result r = escape(ray, path, sampler, split);
+  participate(r, path, kHuge, split);  // an absorbing medium leaves nothing of a distant source
+  return r;
+}
+
+void RayEngine::participate(Result& r, const Path& path, double distance, const Split* split) const {
+  const rad::Color& e = r.sets_extinction ? r.extinction : path.extinction;
+  r.sets_extinction = false;
+  if (maxChannel(e) <= 1.0 / kHuge) return;  // no medium
+  rad::Color attenuation;
+  for (int i = 0; i < 3; ++i) {
+    const double optical = distance * e[i];
+    attenuation[i] = optical <= kTiny ? 1.f : optical > 92.0 ? 0.f : static_cast<float>(std::exp(-optical));
+  }
+  r.color = mul(r.color, attenuation);
+  if (!split) return;
+  // Everything the split holds came from this ray (its first hit, or a
+  // pass-through's continuation): all of it crossed this ray's medium.
+  for (auto& c : split->radiance->radiance) c = mul(c, attenuation);
+  if (split->coefficient)
+    for (auto& c : *split->coefficient) c = mul(c, attenuation);
 }
 
 RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler,
@@ -158,6 +184,8 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, EmitterMaterial>) return shadeEmitter(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, FunctionMaterial>) return shadeFunction(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, BrtdfMaterial>) return shadeBrtdf(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, DielectricMaterial>)
+          return shadeDielectric(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);
@@ -288,11 +316,13 @@ RayEngine::Result RayEngine::escape(const Ray& ray, const Path& path, Sampler& s
 std::optional<RayEngine::SpecularChild> RayEngine::specularChild(ComponentId id, RayKind kind, rad::Color coef,
                                                                  const Ray& child_ray, const SurfaceHit& hit,
                                                                  const Path& path, Sampler& sampler,
-                                                                 const Split* split, Accum& acc) const {
+                                                                 const Split* split, Accum& acc,
+                                                                 const rad::Color* child_extinction) const {
   noteCoefficient(split, id, coef);
   Path child;
   if (!computes(split, id) || !spawn(path, hit.t, kind, &coef, child, sampler)) return std::nullopt;
   routeNoise(split, id, child);
+  if (child_extinction) child.extinction = *child_extinction;
   SpecularChild out{traceRay(child_ray, child, sampler, nullptr), {}};
   out.added = mul(out.traced.color, coef);
   acc.add(id, out.added);
@@ -307,6 +337,11 @@ bool RayEngine::spawn(const Path& parent, double parent_t, RayKind kind, rad::Co
   child.ancestry |= bit(kind);
   child.weight = parent.weight * rw;
   child.eye_distance = parent.eye_distance + parent_t;
+  // The parent's medium took its share of the weight (rayorigin()'s
+  // estimate from the least absorbed channel).
+  if (const double optical = std::min({parent.extinction[0], parent.extinction[1], parent.extinction[2]}) * parent_t;
+      optical > 0.1)
+    child.weight = optical > 92.0 ? 0.0 : child.weight * std::exp(-optical);
   if (bit(kind) & kReflectedBits) {
     ++child.level;
     child.aimed_source = -1;

@@ -75,10 +75,19 @@ class RayEngine {
     // estimates at ambient depth 0 add to it: deeper ones' noise is in the
     // spread of the samples above them.
     double* noise_sink = nullptr;
+    // Radiance's cext: the extinction coefficient per unit distance (per
+    // channel) of the medium the ray travels in, inherited by its children.
+    rad::Color extinction;
   };
   struct Result {
     rad::Color color;
     double distance = kHuge;      // effective distance (rpict -z); kHuge when nothing was hit
+    // Set by a shader that knows better which medium the ray came through
+    // (a dielectric hit from inside): `extinction` replaces the path's for
+    // the ray's own attenuation (Radiance's shader changing r->cext).
+    // traceRay consumes it: no Result it returns has it set.
+    rad::Color extinction;
+    bool sets_extinction = false;
   };
   struct Accum;
   // A primary ray's component split, carried down to its first shaded hit
@@ -138,6 +147,14 @@ class RayEngine {
   void normalDiffuse(const NormalHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
   rad::Color normalSourceCoefficient(const NormalHit& n, const Vec3& l, double omega) const;
   void normalDirect(const NormalHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
+  // dielectric and interface (dielectric.cpp).
+  Result shadeDielectric(const DielectricMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                         const Path& path, Sampler& sampler, const Split* split) const;
+  // rayparticipate()'s extinction: `r`, the value of a ray that travelled
+  // `distance` in its medium (the path's, or the one its shader set),
+  // attenuated by it, and at a first hit its components and their
+  // coefficients alike.
+  void participate(Result& r, const Path& path, double distance, const Split* split) const;
   Result shadeGlass(const GlassMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
                     Sampler& sampler, const Split* split) const;
   Result shadeMirror(const MirrorMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
@@ -154,14 +171,16 @@ class RayEngine {
   // plastic's pure reflection and transmission): notes the coefficient and,
   // when the split wants the component and spawn() lets the ray go, traces
   // `child_ray` and adds its radiance times the coefficient (as spawn() left
-  // it) to `acc`; returns what it traced and what it added.
+  // it) to `acc`; returns what it traced and what it added. The child
+  // travels in `child_extinction`'s medium when given, else the path's.
   struct SpecularChild {
     Result traced;
     rad::Color added;
   };
   std::optional<SpecularChild> specularChild(ComponentId id, RayKind kind, rad::Color coef, const Ray& child_ray,
                                              const SurfaceHit& hit, const Path& path, Sampler& sampler,
-                                             const Split* split, Accum& acc) const;
+                                             const Split* split, Accum& acc,
+                                             const rad::Color* child_extinction = nullptr) const;
   // rayorigin(): the child's path; false when -lr/-lw (or roulette) stop it.
   // May scale `coef` (roulette survivors).
   bool spawn(const Path& parent, double parent_t, RayKind kind, rad::Color* coef, Path& child,
