@@ -57,7 +57,7 @@ best_time() {
   for ((i = 0; i < repeats; i++)); do
     local t0 t1 r
     t0=$(date +%s.%N)
-    r=$(cd "$work" && "$@" -t 100000 2>&1 > /dev/null | sed -n 's/.*: \([0-9]*\) rays, 100.00%.*/\1/p' | tail -1)
+    r=$(cd "$work" && "$1" -t 100000 "${@:2}" 2>&1 > /dev/null | sed -n 's/.*: \([0-9]*\) rays, 100.00%.*/\1/p' | tail -1)
     t1=$(date +%s.%N)
     read -r best rays < <(awk -v a="$t0" -v b="$t1" -v best="$best" -v r="$r" -v rays="$rays" \
       'BEGIN { d = b - a; if (best == "" || d < best) { best = d; rays = r } printf "%.3f %s\n", best, rays }')
@@ -66,15 +66,15 @@ best_time() {
 }
 
 view="-vp 2 .2 1.5 -vd 0 1 -.25 -vh 60 -vv 60 -x $res -y $res -ab 0 -av .05 .05 .05 -ps 1 -pj 0 -dj 0"
-printf '| scene | tpict (s) | tpict rays | tpict Mrays/s | vs plastic | rpict (s) | rpict Mrays/s | tpict/rpict time |\n'
-printf '|---|---|---|---|---|---|---|---|\n'
+printf '| scene | tpict (s) | tpict rays | tpict Mrays/s | vs plastic | rpict (s) | rpict rays | rpict Mrays/s | tpict/rpict time |\n'
+printf '|---|---|---|---|---|---|---|---|---|\n'
 plastic_rate=""
 for s in plastic dielectric water; do
   # shellcheck disable=SC2086
   read -r tt tr < <(best_time "$tpict" -n 1 $view $s.rad)
   trate=$(awk -v r="$tr" -v t="$tt" 'BEGIN { printf "%.3f", r / t / 1e6 }')
   [[ -z $plastic_rate ]] && plastic_rate=$trate
-  rt="-" rrate="-" ratio="-"
+  rt="-" rr="-" rrate="-" ratio="-"
   if ((have_rpict)); then
     (cd "$work" && PATH="$rbin:$PATH" "$rbin/oconv" $s.rad > $s.oct)
     # shellcheck disable=SC2086
@@ -82,7 +82,7 @@ for s in plastic dielectric water; do
     rrate=$(awk -v r="$rr" -v t="$rt" 'BEGIN { printf "%.3f", r / t / 1e6 }')
     ratio=$(awk -v a="$tt" -v b="$rt" 'BEGIN { printf "%.2f", a / b }')
   fi
-  printf '| %s | %s | %s | %s | %.2f | %s | %s | %s |\n' "$s" "$tt" "$tr" "$trate" \
-    "$(awk -v a="$trate" -v b="$plastic_rate" 'BEGIN { print a / b }')" "$rt" "$rrate" "$ratio"
+  printf '| %s | %s | %s | %s | %.2f | %s | %s | %s | %s |\n' "$s" "$tt" "$tr" "$trate" \
+    "$(awk -v a="$trate" -v b="$plastic_rate" 'BEGIN { print a / b }')" "$rt" "$rr" "$rrate" "$ratio"
 done
-echo "(best of $repeats runs, wall clock, one thread for tpict; rpict's time includes nothing but rendering the octree)"
+echo "(best of $repeats runs, wall clock, one thread for tpict; rpict renders an octree made beforehand)"
