@@ -124,6 +124,12 @@ errors)
   expect_fail_with 1 "tpict: nofile.rad:1: brightfunc 'b': cannot find function file \"x.cal\"" "$TPICT" nofile.rad
   printf 'void brightfunc b 2 y+ . 0 0\nb plastic p 0 0 5 1 1 1 0 0\np sphere s 0 0 4 0 0 0 1\n' > syntax.rad
   expect_fail_with 1 "tpict: syntax.rad:1: brightfunc 'b'" "$TPICT" syntax.rad
+  # dielectric and interface: an index that is not positive, a wrong count.
+  printf 'void dielectric d 0 0 5 1 1 1 -1.5 0\nd sphere s 0 0 4 0 0 0 1\n' > badindex.rad
+  expect_fail_with 1 "tpict: badindex.rad:1: dielectric 'd': the refractive index must be positive, not -1.500000" \
+    "$TPICT" badindex.rad
+  printf 'void interface i 0 0 7 1 1 1 1.5 1 1 1\n' > badcount.rad
+  expect_fail_with 1 "tpict: badcount.rad:1: interface 'i': expected 8 real arguments, got 7" "$TPICT" badcount.rad
   expect_fail_with 1 "illegal horizontal view size" "$TPICT" -vh 200 room.rad
   # Ambient files: one that cannot be created is a system error, one that is
   # not an ambient file bad input.
