@@ -225,7 +225,8 @@ pd sphere databall 0 0 4 3.3 2.2 1.2 .3
 // in the direct pass. A glass of water (dielectric glass, interface between
 // glass and water, a textured and tinted water surface), a prism reflecting
 // totally and a Hartmann crystal: every spacing 1 still gives tpict's
-// picture, and the reflections are in their buffer.
+// picture, with the ambient calculation too (uncached), and the
+// reflections are in their buffer.
 TEST_F(Capict, DielectricsEverySpacingOneEqualsTpict) {
   write("d.cal", "wave_x = .05*sin(Px*40);\nwave_y = .05*cos(Py*40);\nwave_z = 0;\ntint_g = .6 + .4*sin(Px*20)^2;\n");
   write("d.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
@@ -252,14 +253,15 @@ water ring surface 0 0 8 2 2 .7 0 0 1 0 .36
 crystal sphere ball 0 0 4 1 2.4 .5 .4
 !genprism crystal prism 3 0 0 .3 .3 .6 0 -l 0 0 .7 | xform -rx 90 -t 2.8 2.2 0
 )");
-  const std::string ambient = "-ab 0 -av .05 .05 .05";
-  const rad::Picture t = render("tpict", ambient, "d.rad");
-  const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1 -oe d.exr", "d.rad");
-  ASSERT_EQ(t.pixels.size(), c.pixels.size());
-  EXPECT_TRUE(bytes(t) == bytes(c));
-  double sum = 0;
-  for (const auto& p : rad::readExrFile((dir_ / "d.exr").string(), "glass_reflection").pixels) sum += p[1];
-  EXPECT_GT(sum, 0.0);
+  for (const std::string& ambient : {std::string("-ab 0 -av .05 .05 .05"), std::string("-ab 1 -aa 0 -ad 16 -as 0")}) {
+    const rad::Picture t = render("tpict", ambient, "d.rad");
+    const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1 -oe d.exr", "d.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
+    double sum = 0;
+    for (const auto& p : rad::readExrFile((dir_ / "d.exr").string(), "glass_reflection").pixels) sum += p[1];
+    EXPECT_GT(sum, 0.0) << ambient;
+  }
 }
 
 // Narrow white plastic strips, 2-3 cells wide, between the corners of the
