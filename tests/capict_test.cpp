@@ -251,6 +251,9 @@ satin sphere ball 0 0 4 2.8 2.6 .5 .4
       for (const auto& p : rad::readExrFile((dir_ / "an.exr").string(), buffer).pixels) sum += p[1];
       EXPECT_GT(sum, 0.0) << buffer << " " << ambient;
     }
+  }
+}
+
 // dielectric and interface split as glass: their reflection is the
 // breakable glass_reflection, what is seen through them glass_transmission
 // in the direct pass. A glass of water (dielectric glass, interface between
