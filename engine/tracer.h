@@ -16,6 +16,7 @@
 #include "engine/ray.h"
 #include "engine/render_options.h"
 #include "engine/sampler.h"
+#include "engine/shading/clip_set.h"
 #include "engine/shading/components.h"
 #include "parser/scene.h"
 #include "rad/color.h"
@@ -54,6 +55,7 @@ struct PrimaryHit {
   // same value whether it is computed alone or with all the others.
   Sampler sampler;
   double travelled = 0;  // distance from the eye to ray.origin_world (0 unless passed through)
+  ClipState clip;        // what antimatter crossed on the way left the ray (clip_set.h)
 };
 
 // A primary ray's components, computed for the components in the mask (the

@@ -178,6 +178,39 @@ floor polygon carpet 0 0 12 0 0 .01  4 0 .01  4 4 .01  0 4 .01
 // transmission. Every spacing 1 still gives tpict's picture, with the
 // ambient calculation too (uncached: capict fills an irradiance cache in
 // another order), and the breakable buffers hold their share.
+// antimatter: a wall with holes (one showing its reveals as the wall), a
+// ball cut open and its cut face, a cut of the cut, and the eye inside an
+// antimatter sphere (capict resumes each first hit with the ray's clipping
+// state, and at the cut face itself).
+TEST_F(Capict, AntimatterEverySpacingOneEqualsTpict) {
+  write("am.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void plastic red 0 0 5 .7 .2 .1 .04 .05
+void glass pane 0 0 3 .8 .8 .8
+void light panel 0 0 3 20 20 20
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+wall polygon screen 0 0 12 .5 2.8 0  3.5 2.8 0  3.5 2.8 2.5  .5 2.8 2.5
+void antimatter hole 2 void wall 0 0
+!genbox hole h1 .6 .3 .8 | xform -t .7 2.65 .7
+void antimatter reveal 1 wall 0 0
+!genbox reveal h2 .6 .3 .8 | xform -t 2.6 2.65 .7
+red sphere ball 0 0 4 2 2 .5 .45
+pane sphere bubble 0 0 4 1.2 1.6 .4 .3
+void antimatter cut 2 red pane 0 0
+!genbox cut c .5 .5 .5 | xform -t 2 1.5 .5
+void antimatter keep 1 cut 0 0
+keep sphere k 0 0 4 2.2 1.7 .8 .15
+void antimatter around 1 wall 0 0
+around sphere eye 0 0 4 2 .2 1.5 .3
+)");
+  for (const std::string& ambient : {std::string("-ab 0 -av .05 .05 .05"), std::string("-ab 1 -aa 0 -ad 32 -as 0")}) {
+    const rad::Picture t = render("tpict", ambient, "am.rad");
+    const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1", "am.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
+  }
+}
+
 TEST_F(Capict, FunctionMaterialsEverySpacingOneEqualsTpict) {
   write("fm.cal", R"(lobe(x, y, z) = A5 * max(0, x*(Dx + 2*RdotP*NxP) + y*(Dy + 2*RdotP*NyP) + z*(Dz + 2*RdotP*NzP)) ^ A6;
 through(x, y, z, w) = if(x*NxP + y*NyP + z*NzP, lobe(x, y, z), A7 * max(0, x*Dx + y*Dy + z*Dz) ^ 8);

@@ -23,6 +23,9 @@ namespace engine {
 // specular rays), and BRTDfunc, the coated glazing of Radiance's glaze, as
 // glass: what it lets through is glass_transmission and its reflection
 // glass_reflection.
+// antimatter adds none: it only changes what a ray goes on to see (the
+// surfaces behind a hole it cuts split as their own materials do, a cut face
+// as its first modifier's material does).
 enum class ComponentId : std::uint8_t {
   direct,              // light sources (virtual ones included) and emission; function materials' brdf
   mirror,              // mirror reflection

@@ -131,12 +131,17 @@ void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, 
     Path shadow = path;
     shadow.kind = through ? RayKind::tshadow : RayKind::rshadow;
     shadow.ancestry |= bit(shadow.kind);
+    shadow.clip = path.clip.child(through);
     shadow.aimed_source = c.source;
     shadow.shadow_origin = path.eye_distance;
     const Ray ray = rayFrom(point, c.dir_world);
     ray_count_.add();
     bool blocked = false;
-    if (const auto hit = intersect_(ray); hit && (hit->object != source.object || (source.flags & kSrcVirtual))) {
+    const auto hit = intersect_(ray);
+    // The source itself ends the test, unless the shadow ray ignores it
+    // (antimatter cutting it) and goes on.
+    if (hit && (hit->object != source.object || (source.flags & kSrcVirtual) ||
+                shadow.clip.ignores(materials_.clipSlot(shadingModifier(*hit))))) {
       // Something else first (or a mirror relaying an image): follow the
       // shadow ray through whatever lets it pass.
       const Result r = shadeHit(ray, *hit, shadow, sampler, nullptr);

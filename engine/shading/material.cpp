@@ -21,6 +21,7 @@ constexpr std::array kSupported{
     Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
     Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
     Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
+    Type::antimatter,
 };
 
 // The colour in real arguments first .. first + 2.
@@ -190,7 +191,8 @@ MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& funct
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const parser::Object& o = objects[i];
     if (!parser::isMaterial(o.type)) continue;
-    MaterialParams params = decode(scene, o, functions);
+    MaterialParams params = o.type == Type::antimatter ? MaterialParams{decodeAntimatter(scene, i, table.clip_slot_)}
+                                                       : decode(scene, o, functions);
     if (std::holds_alternative<std::monostate>(params)) continue;
     table.slot_[i] = static_cast<std::int32_t>(table.params_.size());
     table.params_.push_back(std::move(params));

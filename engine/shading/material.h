@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/ray.h"
+#include "engine/shading/clip_set.h"
 #include "engine/shading/pattern.h"
 #include "parser/scene.h"
 #include "rad/color.h"
@@ -98,8 +99,16 @@ struct BrtdfMaterial {
   FunctionTransform transform;
 };
 
+// antimatter (Radiance's m_clip): the modifiers it cuts, as clip_set.h's
+// slots, and the material it shows from inside what it cuts (its first
+// string when that is not "void"). clip_set.h gives the rules.
+struct AntimatterMaterial {
+  ClipMask clipped = 0;
+  std::int32_t inside_modifier = parser::kVoid;  // object index of the first modifier, or kVoid
+};
+
 using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
-                                    FunctionMaterial, BrtdfMaterial>;
+                                    FunctionMaterial, BrtdfMaterial, AntimatterMaterial>;
 
 // The decoded material of every scene object: material objects (and aliases
 // standing for one) have theirs, every other object std::monostate. Only
@@ -113,13 +122,27 @@ class MaterialTable {
     return slot < 0 ? kNone : params_[static_cast<std::size_t>(slot)];
   }
   std::size_t size() const { return slot_.size(); }
+  // The clip_set.h slot of a modifier some antimatter names, else -1 (also
+  // for kVoid and when the scene has no antimatter).
+  int clipSlot(std::int32_t modifier) const {
+    if (clip_slot_.empty() || modifier < 0) return -1;
+    return clip_slot_[static_cast<std::size_t>(modifier)];
+  }
 
  private:
   friend MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& functions);
   static const MaterialParams kNone;
   std::vector<std::int32_t> slot_;  // per object: index into params_, or -1
   std::vector<MaterialParams> params_;
+  std::vector<std::int8_t> clip_slot_;  // per object, once an antimatter is read (then a count)
 };
+
+// Decodes antimatter object `object` (antimatter.cpp), giving slots in
+// `clip_slots` (per object, -1 none, then how many are given) to the modifiers it names. Throws
+// parser::SceneError naming it for no modifier, an undefined one or too many
+// clipped modifiers in the scene.
+AntimatterMaterial decodeAntimatter(const parser::Scene& scene, std::size_t object,
+                                    std::vector<std::int8_t>& clip_slots);
 
 // Decodes every material of the scene. Throws parser::SceneError for the
 // first object the engine cannot render and for bad argument counts.

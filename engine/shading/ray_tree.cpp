@@ -99,7 +99,9 @@ ComponentSample RayEngine::shadeComponents(const PrimaryHit& first, ComponentMas
   ComponentSample out;
   const Split s{&out.radiance, &out.coefficient, mask & kAllComponents, nullptr, nullptr, &out.variance};
   Sampler sampler = first.sampler;
-  shadeHit(first.ray, first.hit, primaryPath(first.travelled), sampler, &s);
+  Path path = primaryPath(first.travelled);
+  path.clip = first.clip;
+  shadeHit(first.ray, first.hit, path, sampler, &s);
   out.coefficient[static_cast<std::size_t>(ComponentId::direct)] = {1.f, 1.f, 1.f};
   return out;
 }
@@ -111,9 +113,21 @@ RayEngine::Result RayEngine::traceRay(const Ray& ray, const Path& path, Sampler&
   return escape(ray, path, sampler, split);
 }
 
-RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler,
+RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& arriving, Sampler& sampler,
                                       const Split* split) const {
   const std::int32_t modifier = shadingModifier(hit);
+  // A surface of a modifier some antimatter cuts: its transmitted children
+  // count the crossing, and a ray that ignores it passes straight through
+  // (raycont()).
+  const Path* noted = &arriving;
+  Path counted;
+  if (const int slot = materials_.clipSlot(modifier); slot >= 0) {
+    counted = arriving;
+    counted.clip.noteHit(slot, hit.rod(ray) > 0);
+    noted = &counted;
+    if (counted.clip.ignores(slot)) return passThrough(ray, hit, counted, sampler, split);
+  }
+  const Path& path = *noted;
   if (modifier == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
   const std::int32_t material = patterns_.entry(modifier).material;
   if (material == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
@@ -123,7 +137,7 @@ RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, con
   if (options_.irradiance && !(path.ancestry & ~(bit(RayKind::primary) | bit(RayKind::trans)))) {
     const MaterialParams& params = materials_[static_cast<std::size_t>(material)];
     if (isTransparent(params)) return passThrough(ray, hit, path, sampler, split);
-    if (!std::holds_alternative<EmitterMaterial>(params)) {
+    if (!std::holds_alternative<EmitterMaterial>(params) && !std::holds_alternative<AntimatterMaterial>(params)) {
       static constexpr auto kPiF = static_cast<float>(kPi);
       static constexpr NormalMaterial kLambertian{{kPiF, kPiF, kPiF}, 0, 0, 0, 0, false, false};
       return shadeNormal(kLambertian, Texturing{nullptr, PatternState{{1.f, 1.f, 1.f}, hit.perturbation}}, ray, hit,
@@ -158,6 +172,7 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, EmitterMaterial>) return shadeEmitter(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, FunctionMaterial>) return shadeFunction(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, BrtdfMaterial>) return shadeBrtdf(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, AntimatterMaterial>) return shadeAntimatter(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);
@@ -232,6 +247,7 @@ RayEngine::Result RayEngine::passThrough(const Ray& ray, const SurfaceHit& hit, 
   Path child = path;
   child.kind = RayKind::trans;
   child.ancestry |= bit(RayKind::trans);
+  child.clip = path.clip.child(true);
   child.eye_distance += hit.t;
   Result r = traceRay(continuation(ray, hit, ray.dir_world), child, sampler, split);
   r.distance = std::min(kHuge, hit.t + r.distance);
@@ -307,6 +323,7 @@ bool RayEngine::spawn(const Path& parent, double parent_t, RayKind kind, rad::Co
   child.ancestry |= bit(kind);
   child.weight = parent.weight * rw;
   child.eye_distance = parent.eye_distance + parent_t;
+  child.clip = parent.clip.child(!(bit(kind) & kReflectedBits));
   if (bit(kind) & kReflectedBits) {
     ++child.level;
     child.aimed_source = -1;

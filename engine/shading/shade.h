@@ -75,6 +75,7 @@ class RayEngine {
     // estimates at ambient depth 0 add to it: deeper ones' noise is in the
     // spread of the samples above them.
     double* noise_sink = nullptr;
+    ClipState clip;               // antimatter's clipping set and crossings (clip_set.h)
   };
   struct Result {
     rad::Color color;
@@ -149,6 +150,9 @@ class RayEngine {
                        const Path& path, Sampler& sampler, const Split* split) const;
   Result shadeBrtdf(const BrtdfMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                     const Path& path, Sampler& sampler, const Split* split) const;
+  // antimatter (antimatter.cpp).
+  Result shadeAntimatter(const AntimatterMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                         const Path& path, Sampler& sampler, const Split* split) const;
 
   // One specular child ray of component `id` at `hit` (glass's, BRTDfunc's,
   // plastic's pure reflection and transmission): notes the coefficient and,

@@ -107,6 +107,7 @@ inline bool capture(const Split* split, const Ray& ray, const SurfaceHit& hit, c
   split->capture->ray = ray;
   split->capture->hit = hit;
   split->capture->travelled = path.eye_distance;
+  split->capture->clip = path.clip;
   *split->captured = true;
   return true;
 }
