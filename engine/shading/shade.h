@@ -78,6 +78,7 @@ class RayEngine {
     // Radiance's cext: the extinction coefficient per unit distance (per
     // channel) of the medium the ray travels in, inherited by its children.
     rad::Color extinction;
+    ClipState clip;               // antimatter's clipping set and crossings (clip_set.h)
   };
   struct Result {
     rad::Color color;
@@ -177,6 +178,9 @@ class RayEngine {
                     const Path& path, Sampler& sampler, const Split* split) const;
   void ashikGlossy(const AshikHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
   static rad::Color ashikSourceCoefficient(const AshikHit& n, const Vec3& l, double omega);
+  // antimatter (antimatter.cpp).
+  Result shadeAntimatter(const AntimatterMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                         const Path& path, Sampler& sampler, const Split* split) const;
 
   // One specular child ray of component `id` at `hit` (glass's, BRTDfunc's,
   // plastic's pure reflection and transmission): notes the coefficient and,
