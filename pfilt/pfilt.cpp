@@ -230,11 +230,12 @@ std::vector<uint8_t> runPfilt(const Options& o, rad::ByteInput& in, const Enviro
     const bool xyz = header.isXyze();
     std::vector<rad::Rgbe> line(keep_raw ? 0 : static_cast<size_t>(g.xres));
     for (int y = 0; y < g.yres; ++y) {
-      const rad::Rgbe* scan = raw.data() + static_cast<size_t>(y) * g.xres;
-      if (!keep_raw) {
+      // Without the raw copy raw.data() is null, and no offset may be added to it.
+      const rad::Rgbe* scan = line.data();
+      if (keep_raw)
+        scan = raw.data() + static_cast<size_t>(y) * g.xres;
+      else
         rad::readScanline(in, line.data(), g.xres, y);
-        scan = line.data();
-      }
       if (xyz)
         survey.scan(scan, g.xres, y, o, hot_level, xyzBrightness);
       else

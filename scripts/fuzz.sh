@@ -9,8 +9,10 @@ if ! command -v clang++ >/dev/null 2>&1; then
   echo "fuzz: clang++ not found; skipping the fuzzers"
   exit 0
 fi
+# CAPICT_FUZZ_FLAGS: the build's optimisation and debug flags (scripts/test.sh
+# sets -O1 to share this build with its sanitizer tests; -O2 runs faster).
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" -DCAPICT_FUZZ=ON -DCAPICT_BENCH=OFF >/dev/null
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="${CAPICT_FUZZ_FLAGS:--O2 -gline-tables-only -DNDEBUG}" -DCAPICT_FUZZ=ON -DCAPICT_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz spectral_picture_fuzz data_file_fuzz font_fuzz scene_parser_fuzz octree_fuzz mesh_file_fuzz wavefront_fuzz generator_args_fuzz cal_fuzz
 corpus=build-fuzz/corpus/picture
 mkdir -p "$corpus"

@@ -106,19 +106,33 @@ if [ "${CAPICT_NO_TIDY:-0}" != "1" ]; then
   fi
 fi
 
+# The sanitizer tests and the fuzzers share one clang build (build-fuzz, as
+# scripts/fuzz.sh configures it) so that the libraries are compiled once for
+# both; clang also compiles this build about a quarter faster than gcc. -O1
+# and line tables only: enough for the sanitizers and their stack traces, and
+# this build is the largest part of CI's time. Without clang, gcc builds the
+# sanitizer tests (build-asan) and the fuzzers are skipped.
+export CAPICT_FUZZ_FLAGS="-O1 -gline-tables-only -DNDEBUG"
 if [ "${CAPICT_NO_SANITIZE:-0}" != "1" ]; then
-  section "sanitizer build (ASan+UBSan) and tests"
-  # -O1 and line tables only (-g1): enough for the sanitizers and their stack
-  # traces, and this build is the largest part of CI's time.
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-    -DCAPICT_SANITIZE=ON -DCAPICT_BENCH=OFF >/dev/null
-  cmake --build build-asan -j"$jobs"
+  if command -v clang++ >/dev/null 2>&1; then
+    section "sanitizer build (clang, ASan+UBSan, with the fuzzers) and tests"
+    sanitized=build-fuzz
+    CC=clang CXX=clang++ cmake -S . -B "$sanitized" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$CAPICT_FUZZ_FLAGS" -DCAPICT_FUZZ=ON -DCAPICT_BENCH=OFF >/dev/null
+  else
+    section "sanitizer build (gcc, ASan+UBSan) and tests"
+    sanitized=build-asan
+    cmake -S . -B "$sanitized" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+      -DCAPICT_SANITIZE=ON -DCAPICT_BENCH=OFF >/dev/null
+  fi
+  cmake --build "$sanitized" -j"$jobs"
   # The slow conformance renders (label "slow") run in the release pass only.
-  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build-asan -LE slow
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 run_ctest "$sanitized" -LE slow
 fi
 
 if [ "${CAPICT_NO_FUZZ:-0}" != "1" ]; then
   section "fuzzing the readers (libFuzzer, ${CAPICT_FUZZ_SECONDS:-12} s each)"
+  # With the sanitizer pass above, fuzz.sh finds its build made.
   if bash scripts/fuzz.sh "${CAPICT_FUZZ_SECONDS:-12}"; then
     passed=$((passed + 1))
   else

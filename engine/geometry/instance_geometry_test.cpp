@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 #include <string>
 
@@ -45,9 +46,12 @@ std::vector<Ray> probes(const Vec3& lo, const Vec3& hi, int n) {
   const Vec3 mid = 0.5 * (lo + hi);
   const double r = (hi - lo).norm();
   for (int i = 0; i < n; ++i) {
-    const Vec3 target(lo.x() + u(rng) * (hi.x() - lo.x()), lo.y() + u(rng) * (hi.y() - lo.y()),
-                      lo.z() + u(rng) * (hi.z() - lo.z()));
-    const Vec3 dir = Vec3(u(rng) - .5, u(rng) - .5, u(rng) - .5).normalized();
+    // One draw a statement: the order in which a call's arguments are
+    // evaluated is unspecified, and the rays must not depend on the compiler.
+    const std::array<double, 6> v{u(rng), u(rng), u(rng), u(rng), u(rng), u(rng)};
+    const Vec3 target(lo.x() + v[0] * (hi.x() - lo.x()), lo.y() + v[1] * (hi.y() - lo.y()),
+                      lo.z() + v[2] * (hi.z() - lo.z()));
+    const Vec3 dir = Vec3(v[3] - .5, v[4] - .5, v[5] - .5).normalized();
     const Vec3 origin = mid + 1.5 * r * dir;
     out.push_back(ray(origin, target - origin));
   }
@@ -216,8 +220,12 @@ TEST(Instance, MeshesOfTheSceneStayBesideInstances) {
   int hits = 0;
   for (const Ray& r : probes(a.boundsMin(), a.boundsMax(), 500)) {
     const auto ha = a.intersect(r), hb = b.intersect(r);
-    ASSERT_EQ(ha.has_value(), hb.has_value());
-    if (!ha) continue;
+    if (!ha) {
+      // A ray that misses the mesh may go on to the instance, 10 units away.
+      if (hb) EXPECT_GT(r.origin_world.x() + hb->t * r.dir_world.x(), a.boundsMax().x() + 5);
+      continue;
+    }
+    ASSERT_TRUE(hb.has_value());
     ++hits;
     EXPECT_EQ(ha->t, hb->t);
     EXPECT_EQ(ha->object, hb->object);
