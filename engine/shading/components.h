@@ -26,6 +26,9 @@ namespace engine {
 // refracted ray is glass_transmission (in the direct pass: what a curved
 // solid shows through it changes too fast to interpolate), the reflected
 // ray glass_reflection (breakable).
+// antimatter adds none: it only changes what a ray goes on to see (the
+// surfaces behind a hole it cuts split as their own materials do, a cut face
+// as its first modifier's material does).
 enum class ComponentId : std::uint8_t {
   direct,              // light sources (virtual ones included) and emission; function materials' brdf
   mirror,              // mirror reflection
