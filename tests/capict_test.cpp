@@ -211,6 +211,33 @@ around sphere eye 0 0 4 2 .2 1.5 .3
   }
 }
 
+// prism1 and prism2: the lamp's light redirected through panels as virtual
+// sources, and what view rays see through them (all in `direct`).
+TEST_F(Capict, PrismsEverySpacingOneEqualsTpict) {
+  write("pr.cal", R"(bend_coef = .55 + .2 * DzA;
+bend_x = Dx - A1 * abs(Dz);
+back_y = Dy + A2 * Dz;
+back_z = -Dz;
+)");
+  write("pr.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void plastic red 0 0 5 .7 .2 .1 .04 .05
+void light panel 0 0 3 20 20 20
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+red sphere ball 0 0 4 2.8 2.6 .4 .4
+void prism1 shelf 5 bend_coef bend_x Dy Dz pr.cal 0 1 .6
+shelf polygon p1 0 0 12 .8 1.2 1.8  2 1.2 1.8  2 2.4 1.8  .8 2.4 1.8
+void prism2 split 11 bend_coef bend_x Dy Dz .3 Dx back_y back_z pr.cal -rz 15 0 2 -.4 .2
+split polygon p2 0 0 12 2.2 1.6 1.2  3.4 1.6 1.2  3.4 3 1.2  2.2 3 1.2
+)");
+  for (const std::string& ambient : {std::string("-ab 0 -av .05 .05 .05"), std::string("-ab 1 -aa 0 -ad 32 -as 0")}) {
+    const rad::Picture t = render("tpict", ambient, "pr.rad");
+    const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1", "pr.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
+  }
+}
+
 TEST_F(Capict, FunctionMaterialsEverySpacingOneEqualsTpict) {
   write("fm.cal", R"(lobe(x, y, z) = A5 * max(0, x*(Dx + 2*RdotP*NxP) + y*(Dy + 2*RdotP*NyP) + z*(Dz + 2*RdotP*NzP)) ^ A6;
 through(x, y, z, w) = if(x*NxP + y*NyP + z*NzP, lobe(x, y, z), A7 * max(0, x*Dx + y*Dy + z*Dz) ^ 8);

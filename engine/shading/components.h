@@ -29,8 +29,11 @@ namespace engine {
 // antimatter adds none: it only changes what a ray goes on to see (the
 // surfaces behind a hole it cuts split as their own materials do, a cut face
 // as its first modifier's material does).
+// prism1 and prism2 add none either: the light they redirect from sources
+// (their virtual sources) and what a ray sees through them is `direct`, as
+// mirrors' virtual sources are.
 enum class ComponentId : std::uint8_t {
-  direct,              // light sources (virtual ones included) and emission; function materials' brdf
+  direct,              // light sources (virtual ones included) and emission; function materials' brdf; prisms
   mirror,              // mirror reflection
   glass_transmission,  // light through glass, BRTDfunc's transmission ray, dielectric's refracted ray
   indirect_diffuse,    // ambient light reflected and transmitted (the -av term at -ab 0), function materials' too

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/shading/direct_scratch.h"
+#include "engine/shading/prism.h"
 #include "engine/shading/shade_internal.h"
 
 namespace engine {
@@ -29,6 +30,26 @@ rad::Color RayEngine::sourceRadiance(int index, const Ray& ray, const Path& path
     Vec3 n;
     const auto t = mirror.intersect(ray, &n);
     if (!t) return {};
+    if (depth > 64) return {};
+    const std::int32_t relay = scene_.objects()[static_cast<std::size_t>(s.object)].material;
+    if (const auto* p = std::get_if<PrismMaterial>(&materials_[static_cast<std::size_t>(relay)])) {
+      // Through a prism: the redirection that made the image, aimed at its source.
+      SurfaceHit at;
+      at.t = *t;
+      at.point_world = ray.origin_world + *t * ray.dir_world;
+      at.normal_world = n;
+      at.object = s.object;
+      at.flat = true;
+      const LightSource& target = lights_.sources[static_cast<std::size_t>(s.parent)];
+      const Vec3 toward = (target.flags & kSrcDistant) ? target.location_world
+                                                       : (target.location_world - at.point_world).normalized();
+      const auto r = redirect(*p, s.projection, patterns_, patternHit(ray, at, path), toward);
+      if (!r || r->coefficient <= 0) return {};
+      Path relayed = path;
+      relayed.eye_distance += *t;
+      return scaled(sourceRadiance(s.parent, rayFrom(at.point_world, r->dir_world), relayed, depth + 1),
+                    r->coefficient);
+    }
     const double rod = -ray.dir_world.dot(n);
     if (rod <= 0 || depth > 64) return {};
     const std::int32_t material = scene_.objects()[static_cast<std::size_t>(s.object)].material;

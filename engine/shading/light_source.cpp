@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "engine/shading/prism.h"
 #include "parser/error.h"
 
 namespace engine {
@@ -247,6 +248,8 @@ struct VirtualBuilder {
   LightSources& out;
   std::vector<std::int32_t> mirror_objects;  // object indices
   std::vector<std::int32_t> mirror_shapes;   // their shapes in out.shapes
+  std::vector<const PrismMaterial*> prisms;  // per relay: its prism material, null for a mirror
+  const Patterns* patterns = nullptr;
   static constexpr std::size_t kMaxVirtualSources = 4096;  // guards -dr with many facing mirrors
 
   // mir_proj's test: can the mirror see any part of the source?
@@ -278,6 +281,38 @@ struct VirtualBuilder {
     return !(d * d >= radius2 * (1 - cosine * cosine));
   }
 
+  // vproject() through prism k: a virtual source for each redirection that
+  // projects the source (prism.h).
+  void addPrismImages(std::int32_t source_index, std::size_t k, int relays_left) {
+    for (int n = 0; n < prisms[k]->count; ++n) {
+      const LightSource s = out.sources[static_cast<std::size_t>(source_index)];
+      const ObjectShape& shape = out.shapes[static_cast<std::size_t>(mirror_shapes[k])];
+      const auto p = prismProjection(*prisms[k], n, *patterns, mirror_objects[k], shape, s);
+      if (!p || !relayPossible(s, shape)) continue;
+      const Vec3 location = (s.flags & kSrcDistant) ? p->vector(s.location_world).normalized()
+                                                    : p->point(s.location_world);
+      if (s.flags & kSrcProximity) {
+        if (s.flags & kSrcDistant) continue;
+        Vec3 c;
+        shape.maxDisk(c);
+        if ((c - location).norm() > s.glow_radius) continue;
+      }
+      if (out.sources.size() >= kMaxVirtualSources) return;
+      LightSource v = s;
+      v.flags |= kSrcVirtual;
+      v.parent = source_index;
+      v.object = mirror_objects[k];
+      v.shape = mirror_shapes[k];
+      v.projection = static_cast<std::int8_t>(n);
+      v.location_world = location;
+      for (auto& axis : v.axes_world) axis = p->vector(axis);
+      v.normal_world = p->vector(s.normal_world);
+      if (v.normal_world.squaredNorm() > 0) v.normal_world.normalize();
+      out.sources.push_back(v);
+      addVirtuals(static_cast<std::int32_t>(out.sources.size() - 1), relays_left - 1);
+    }
+  }
+
   void addVirtuals(std::int32_t source_index, int relays_left) {
     if (relays_left <= 0) return;
     if (out.sources[static_cast<std::size_t>(source_index)].flags & kSrcSkip) return;
@@ -285,6 +320,11 @@ struct VirtualBuilder {
       const LightSource s = out.sources[static_cast<std::size_t>(source_index)];
       if (s.object == mirror_objects[k]) continue;  // a mirror cannot image itself
       const ObjectShape& mirror = out.shapes[static_cast<std::size_t>(mirror_shapes[k])];
+      if (prisms[k]) {
+        addPrismImages(source_index, k, relays_left);
+        if (out.sources.size() >= kMaxVirtualSources) return;
+        continue;
+      }
       if (!facesMirror(s, mirror) || !relayPossible(s, mirror)) continue;
       if ((s.flags & kSrcProximity)) {
         if (s.flags & kSrcDistant) continue;
@@ -465,7 +505,7 @@ double ObjectShape::maxDisk(Vec3& center_out) const {
 }
 
 LightSources buildLightSources(const parser::Scene& scene, const MaterialTable& materials,
-                               const RenderOptions& options) {
+                               const RenderOptions& options, const Patterns* patterns) {
   LightSources out;
   const auto& objects = scene.objects();
   std::vector<std::int32_t> mirrors;
@@ -475,7 +515,9 @@ LightSources buildLightSources(const parser::Scene& scene, const MaterialTable& 
     const parser::Object& o = objects[i];
     if ((!parser::isSurface(o.type) && o.type != Type::source) || o.material == parser::kVoid) continue;
     const MaterialParams& params = materials[static_cast<std::size_t>(o.material)];
-    if (std::holds_alternative<MirrorMaterial>(params) && (o.type == Type::polygon || o.type == Type::ring)) {
+    const bool relays = std::holds_alternative<MirrorMaterial>(params) ||
+                        (patterns && std::holds_alternative<PrismMaterial>(params));
+    if (relays && (o.type == Type::polygon || o.type == Type::ring)) {
       mirrors.push_back(static_cast<std::int32_t>(i));
       continue;
     }
@@ -496,10 +538,12 @@ LightSources buildLightSources(const parser::Scene& scene, const MaterialTable& 
     out.sources.push_back(s);
   }
   if (options.virtual_relays > 0 && !mirrors.empty() && !out.sources.empty()) {
-    VirtualBuilder builder{out, {}, {}};
+    VirtualBuilder builder{out, {}, {}, {}, patterns};
     for (std::int32_t index : mirrors) {
       std::optional<ObjectShape> shape = makeShape(objects[static_cast<std::size_t>(index)]);
       if (!shape || shape->area == 0) continue;
+      builder.prisms.push_back(std::get_if<PrismMaterial>(
+          &materials[static_cast<std::size_t>(objects[static_cast<std::size_t>(index)].material)]));
       builder.mirror_objects.push_back(index);
       builder.mirror_shapes.push_back(static_cast<std::int32_t>(out.shapes.size()));
       out.shapes.push_back(std::move(*shape));

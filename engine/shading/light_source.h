@@ -1,8 +1,8 @@
 #pragma once
 // The light sources of the direct calculation (rpict-options.md §6,
 // scene-format.md §4.5): every emitting polygon, disk, sphere, cylinder and
-// distant `source`, and their mirror images (virtual sources, -dr). Built once
-// per Tracer; read-only afterwards.
+// distant `source`, and their images in mirrors and through prisms (virtual
+// sources, -dr; prism.h). Built once per Tracer; read-only afterwards.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -63,7 +63,8 @@ struct LightSource {
   double radius = 0;            // radius of a sphere around the source (srad)
   double glow_radius = 0;       // kSrcProximity
   double spot_focal_length = 0; // kSrcSpot: distance of the virtual focus behind the source
-  std::int32_t parent = -1;     // kSrcVirtual: the source this one mirrors
+  std::int32_t parent = -1;     // kSrcVirtual: the source this one mirrors (or a prism redirects)
+  std::int8_t projection = 0;   // kSrcVirtual through a prism: which of its redirections
   std::int32_t shape = -1;      // index into LightSources::shapes of `object`
 };
 
@@ -74,10 +75,12 @@ struct LightSources {
 };
 
 // Finds every source of `scene` (materials decoded in `materials`) and, with
-// options.virtual_relays > 0, their images in planar mirrors. Throws
+// options.virtual_relays > 0, their images in planar mirrors and prisms. Throws
 // parser::SceneError for emitters on surfaces that cannot be light sources.
+// Prisms' projections evaluate their functions with `patterns` (prisms
+// make no virtual sources without it).
 LightSources buildLightSources(const parser::Scene& scene, const MaterialTable& materials,
-                               const RenderOptions& options);
+                               const RenderOptions& options, const Patterns* patterns = nullptr);
 
 // One sample of a source as seen from a point.
 struct SourceSample {

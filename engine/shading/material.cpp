@@ -22,7 +22,7 @@ constexpr std::array kSupported{
     Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
     Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
     Type::dielectric, Type::interface,
-    Type::antimatter,
+    Type::antimatter, Type::prism1, Type::prism2,
 };
 
 // The colour in real arguments first .. first + 2.
@@ -131,8 +131,26 @@ DielectricMaterial decodeDielectric(const parser::Scene& scene, const parser::Ob
   return m;
 }
 
+// prism1: 5+ coef dx dy dz funcfile [transform]; prism2: 9+ coef1 dx1 dy1
+// dz1 coef2 dx2 dy2 dz2 funcfile [transform]; 0; n A1 .. An.
+PrismMaterial decodePrism(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
+  PrismMaterial m;
+  m.count = o.type == Type::prism2 ? 2 : 1;
+  const std::size_t file_arg = 4 * static_cast<std::size_t>(m.count);
+  if (o.strings.size() < file_arg + 1) fail(scene, o, "bad # arguments");
+  m.args = o.reals;
+  const std::string context = functions.functionFile(o, file_arg);
+  m.transform = functions.transform(o, file_arg);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(m.count); ++k)
+    for (std::size_t i = 0; i < 4; ++i) m.redirections[k][i] = functions.expression(o, 4 * k + i, context);
+  return m;
+}
+
 MaterialParams decode(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
   switch (o.type) {
+    case Type::prism1:
+    case Type::prism2:
+      return decodePrism(scene, o, functions);
     case Type::plasfunc:
     case Type::metfunc:
     case Type::transfunc:

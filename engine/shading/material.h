@@ -123,8 +123,18 @@ struct AntimatterMaterial {
   std::int32_t inside_modifier = parser::kVoid;  // object index of the first modifier, or kVoid
 };
 
+// prism1, prism2 (Radiance's m_direct; prism.h): one or two redirections,
+// each a coefficient and a direction (expressions of the function file).
+struct PrismMaterial {
+  int count = 1;
+  std::array<std::array<cal::ExpressionId, 4>, 2> redirections{};  // coefficient, dx, dy, dz
+  std::span<const double> args;
+  FunctionTransform transform;
+};
+
 using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
-                                    FunctionMaterial, BrtdfMaterial, DielectricMaterial, AntimatterMaterial>;
+                                    FunctionMaterial, BrtdfMaterial, DielectricMaterial, AntimatterMaterial,
+                                    PrismMaterial>;
 
 // The decoded material of every scene object: material objects (and aliases
 // standing for one) have theirs, every other object std::monostate. Only

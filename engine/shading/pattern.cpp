@@ -33,12 +33,12 @@ using parser::Type;
 enum Channel : int {
   kDx, kDy, kDz, kNx, kNy, kNz, kPx, kPy, kPz, kT, kRdot, kS, kTx, kTy, kTz,
   kIx, kIy, kIz, kJx, kJy, kJz, kKx, kKy, kKz, kTs, kLu, kLv,
-  kNxP, kNyP, kNzP, kRdotP, kCrP, kCgP, kCbP, kChannelCount
+  kNxP, kNyP, kNzP, kRdotP, kCrP, kCgP, kCbP, kDxA, kDyA, kDzA, kChannelCount
 };
 constexpr std::array<const char*, kChannelCount> kChannelNames{
     "Dx", "Dy", "Dz", "Nx", "Ny", "Nz", "Px",  "Py",    "Pz",  "T",   "Rdot", "S",
     "Tx", "Ty", "Tz", "Ix", "Iy", "Iz", "Jx",  "Jy",    "Jz",  "Kx",  "Ky",   "Kz",
-    "Ts", "Lu", "Lv", "NxP", "NyP", "NzP", "RdotP", "CrP", "CgP", "CbP"};
+    "Ts", "Lu", "Lv", "NxP", "NyP", "NzP", "RdotP", "CrP", "CgP", "CbP", "DxA", "DyA", "DzA"};
 static_assert(kChannelCount == Patterns::kHostCount);
 
 // The ray variables a program reads: bit i for channel (host variable) i.
@@ -1021,6 +1021,8 @@ Patterns::MaterialScope Patterns::materialScope(const PatternHit& at, const Func
   scope.hosts_[kNzP] = n[2];
   scope.hosts_[kRdotP] = v.perturbed_dot;
   for (int i = 0; i < 3; ++i) scope.hosts_[static_cast<std::size_t>(kCrP + i)] = v.color[i];
+  const Vec3 a = functionDirection(xf, v.source_direction_world);
+  for (int i = 0; i < 3; ++i) scope.hosts_[static_cast<std::size_t>(kDxA + i)] = a[i];
   scope.token_ = ++threadState(*program_, id_).next_token;
   return scope;
 }

@@ -72,11 +72,13 @@ inline Vec3 functionDirection(const FunctionTransform& xf, const Vec3& d) {
 // The variables function materials add to the ray's (Radiance's
 // setbrdfunc()): NxP NyP NzP, the perturbed normal facing the ray; RdotP,
 // its cosine with the ray; CrP CgP CbP, the material's colour times its
-// patterns'.
+// patterns'; and the prisms' DxA DyA DzA (m_direct's), the direction to the
+// light source a shadow ray is after (zero for other rays).
 struct MaterialVariables {
   Vec3 perturbed_normal_world{0, 0, 1};
   double perturbed_dot = 0;
   rad::Color color{1.f, 1.f, 1.f};
+  Vec3 source_direction_world{0, 0, 0};
 };
 
 namespace pattern_detail {
@@ -113,7 +115,7 @@ class Patterns {
  public:
   // The host variables every function is given: the ray variables and the
   // MaterialVariables.
-  static constexpr std::size_t kHostCount = 34;
+  static constexpr std::size_t kHostCount = 37;
 
   // Throws parser::SceneError (an object's bad arguments, an undefined
   // modifier) and rad::IoError (a function file that cannot be found or

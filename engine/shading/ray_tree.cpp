@@ -39,7 +39,7 @@ RayEngine::RayEngine(const parser::Scene& scene, const RenderOptions& options, I
       // materials compile into the same program.
       patterns_(scene, options.function_path,
                 [&](FunctionCompiler& functions) { materials_ = buildMaterials(scene, functions); }) {
-  lights_ = buildLightSources(scene, materials_, options_);
+  lights_ = buildLightSources(scene, materials_, options_, &patterns_);
   if (options_.max_reflections <= 0 && options_.min_weight <= 0)
     throw parser::SceneError("zero ray weight in Russian roulette (-lr <= 0 needs -lw > 0)");
   if (options_.ambient_bounces > 0 && options_.ambient_divisions > 0) {
@@ -200,6 +200,7 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, DielectricMaterial>)
           return shadeDielectric(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, AntimatterMaterial>) return shadeAntimatter(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, PrismMaterial>) return shadePrism(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);

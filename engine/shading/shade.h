@@ -167,6 +167,9 @@ class RayEngine {
                        const Path& path, Sampler& sampler, const Split* split) const;
   Result shadeBrtdf(const BrtdfMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                     const Path& path, Sampler& sampler, const Split* split) const;
+  // prism1, prism2 (prism.cpp).
+  Result shadePrism(const PrismMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                    const Path& path, Sampler& sampler, const Split* split) const;
   // antimatter (antimatter.cpp).
   Result shadeAntimatter(const AntimatterMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                          const Path& path, Sampler& sampler, const Split* split) const;
