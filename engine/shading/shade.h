@@ -178,6 +178,9 @@ class RayEngine {
                     const Path& path, Sampler& sampler, const Split* split) const;
   void ashikGlossy(const AshikHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
   static rad::Color ashikSourceCoefficient(const AshikHit& n, const Vec3& l, double omega);
+  // prism1, prism2 (prism.cpp).
+  Result shadePrism(const PrismMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                    const Path& path, Sampler& sampler, const Split* split) const;
   // antimatter (antimatter.cpp).
   Result shadeAntimatter(const AntimatterMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                          const Path& path, Sampler& sampler, const Split* split) const;
