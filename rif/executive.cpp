@@ -35,6 +35,8 @@ class Executive {
   void run() {
     checkFiles();
     setDefaults();
+    checkSettings(vars_);
+    checkViews();
     if (settings_.show_variables) host_.output(printVariables(vars_));
     buildOctree();
     checkAmbientFile();
@@ -134,6 +136,15 @@ class Executive {
       if (!vars_.defined(v)) vars_.set(v, value != nullptr ? std::string(value) : rootName(settings_.rif_name));
   }
 
+  // Every view's options (a bad UP or ZONE), and -v's view, before any step.
+  void checkViews() {
+    const int count = static_cast<int>(vars_.assignments(Var::kViews).size());
+    int found = 0;
+    for (int n = 0; n <= count; ++n)
+      if (selectView(vars_, settings_.view, n)) ++found;
+    if (found == 0 && settings_.view) throw rad::FormatError("no view '" + *settings_.view + "'");
+  }
+
   void perform(const Step& s, const std::string& failure, const std::vector<std::string>& discard = {}) {
     if (host_.perform(s) != 0) {
       for (const std::string& f : discard) host_.perform(Step{StepKind::kDiscard, "", f, ""});
@@ -227,11 +238,9 @@ class Executive {
     const std::string& po = ro.picture;
     const std::string picture = vars_.value(Var::kPicture);
     const std::string raw_root = vars_.defined(Var::kRawFile) ? vars_.value(Var::kRawFile) : picture;
-    int shown = 0;
     for (int n = 0;; ++n) {
       const std::optional<SelectedView> view = selectView(vars_, settings_.view, n);
       if (!view) break;
-      ++shown;
       const std::string& vs = view->name;
       const std::string& vw = view->options;
       const std::string picfile = picture + "_" + vs + ".hdr";
@@ -271,7 +280,6 @@ class Executive {
         remove(rawfile);
       }
     }
-    if (shown == 0 && settings_.view) throw rad::FormatError("no view '" + *settings_.view + "'");
   }
 
   Variables& vars_;

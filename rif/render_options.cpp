@@ -238,6 +238,13 @@ std::string reportOptions(const Variables& vars) {
   return out;
 }
 
+void checkSettings(const Variables& vars) {
+  (void)zoneSize(vars);
+  (void)ambientValue(vars);
+  (void)resolution(vars);
+  (void)reportOptions(vars);
+}
+
 std::string oconvOptions(const Variables& vars, std::string& program) {
   return programOptions(vars, Var::kOconv, program, false);
 }

@@ -47,6 +47,11 @@ Resolution resolution(const Variables& vars);
 // " -t seconds" and " -e file" from REPORT (minutes [file]); empty without it.
 std::string reportOptions(const Variables& vars);
 
+// Checks up front what rad would find bad only on the way (ZONE, EXPOSURE,
+// RESOLUTION, REPORT), so that no command runs before a bad value is
+// reported.
+void checkSettings(const Variables& vars);
+
 // oconv's, mkillum's and mkpmap's options from their variables, which may name
 // the program first as rpict= does; mkillum and mkpmap get "-n N" with N > 1
 // processes.

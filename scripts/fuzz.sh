@@ -11,7 +11,7 @@ if ! command -v clang++ >/dev/null 2>&1; then
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" -DCAPICT_FUZZ=ON -DCAPICT_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz spectral_picture_fuzz data_file_fuzz font_fuzz scene_parser_fuzz octree_fuzz mesh_file_fuzz wavefront_fuzz generator_args_fuzz cal_fuzz
+cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz spectral_picture_fuzz data_file_fuzz font_fuzz scene_parser_fuzz octree_fuzz mesh_file_fuzz wavefront_fuzz generator_args_fuzz cal_fuzz rif_fuzz
 corpus=build-fuzz/corpus/picture
 mkdir -p "$corpus"
 if [ -d ../shared/radiance-test/encodings ]; then
@@ -112,4 +112,14 @@ printf 'g(h, v) = h(v) + rand(v);\nsq(t) = t * t;\nx = g(sq, 1.5e-1) + floor(Dz)
 # Global file, NUL, file in context f, NUL, expression in context f.
 printf 'sq(x) : x*x; k = 1; h`P. = 2;\0k = 3; `v = sq(k) + k` + h`P.; $2 = $1 * noise3(Dx, Dy, 1);\0v + hf(1, 2) + fnoise3(1, 2, $3)' > "$corpus/contexts.cal"
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/cal/fuzz/cal_fuzz -max_total_time="$seconds" -max_len=4096 \
+  -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
+
+# The .rif reader and rad's options, views and steps (rif/fuzz/rif_fuzz.cpp),
+# seeded with .rif files of our own.
+corpus=build-fuzz/corpus/rif
+mkdir -p "$corpus"
+printf 'scene= a.rad n.rad\nZONE= I 0 6 0 4 0 3\nQUAL= H\nDET= L\nVAR= M\nPEN= T\nIND= 2\nEXP= +1\nAMB= t.amb\nview= a -vp 1 1 1\nview= xyZa -vh 90\nrender= -dj .5\n' > "$corpus/room.rif"
+printf 'scene= s.rad\nillum= w.rad\nmaterials= m.mat\nUP= -Y\nZONE= E 0 1 0 1 0 1\nRES= 100 50 1.5\nREPORT= 1 e.txt\nOPTFILE= o.opt\nRAWFILE= r\nZFILE= z\nrpict= tpict -pj 0\npfilt= -h 2\noconv= -f\nview= Zl\nview= -vf v.vf\n' > "$corpus/all.rif"
+printf 'OCTREE= n.oct\nQUAL=M\nview= b\\\n -vp 0 0 0 # c\nPGMAP= g.pm 1000 50\nPICT= "p q"\n' > "$corpus/escapes.rif"
+ASAN_OPTIONS=detect_leaks=1 build-fuzz/rif/fuzz/rif_fuzz -max_total_time="$seconds" -max_len=4096 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12

@@ -3,15 +3,16 @@
 # .rif per combination of QUALITY (L M H), VARIABILITY (L M H), DETAIL
 # (L M H), PENUMBRAS (T F), INDIRECT (0..3), EXPOSURE (none, +1, -2.5, .5)
 # and ZONE (interior, exterior), over scene.rad, and writes the table
-# (default: table.txt beside this script). Each entry is a line
+# (default: table.txt.gz beside this script, gzip -9 -n). Each entry is a line
 # "=== " + the combination's settings, then rad's output (the variables and
 # the commands, the TAB before each command kept). The test
-# (tests/rad_table_test.sh) writes the same .rif from that line and compares
-# our rad's output with the entry.
+# (tests/rad_table_test.sh) writes the same .rif from that line (write_rif,
+# rif_entry.sh) and compares our rad's output with the entry.
 set -eu
 bin=$1
 here=$(cd "$(dirname "$0")" && pwd)
-out=${2:-$here/table.txt}
+. "$here/rif_entry.sh"
+out=${2:-$here/table.txt.gz}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cp "$here/scene.rad" "$dir/"
@@ -24,8 +25,9 @@ for ind in 0 1 2 3; do
 for exp in none +1 -2.5 .5; do
 for zone in "I 0 6 0 4 0 3" "E -4 10 -6 10 0 5"; do
   settings="QUAL=$qual VAR=$var DET=$det PEN=$pen IND=$ind EXP=$exp ZONE=$zone"
-  "$here/write_rif.sh" "$settings" > "$dir/t.rif"
+  write_rif "$settings" > "$dir/t.rif"
   echo "=== $settings" >> "$out.tmp"
   (cd "$dir" && PATH="$bin:$PATH" rad -n -e t.rif) >> "$out.tmp"
 done; done; done; done; done; done; done
-mv "$out.tmp" "$out"
+gzip -9 -n -c "$out.tmp" > "$out"
+rm -f "$out.tmp"
