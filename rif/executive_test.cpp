@@ -48,7 +48,7 @@ Variables settings(const std::string& text) {
   return v;
 }
 
-const char* kRif = "scene= s.rad\nZONE= I 0 6 0 4 0 3\nview= a -vp 1 1 1\nview= b -vp 2 2 2\n";
+constexpr const char* kRif = "scene= s.rad\nZONE= I 0 6 0 4 0 3\nview= a -vp 1 1 1\nview= b -vp 2 2 2\n";
 
 TEST(Executive, BuildsTheOctreeAndRendersEveryView) {
   FakeHost f;
