@@ -184,6 +184,25 @@ TEST(Executive, FailuresStopWithRadsMessage) {
   EXPECT_EQ(g.shown.size(), 2U);
 }
 
+TEST(Executive, BadValuesBeforeAnyStep) {
+  for (const char* extra : {"RES= big\n", "REPORT= often\n", "UP= W\n", "ZONE= I 0 1\n", "ZONE= Q 0 1 0 1 0 1\n"}) {
+    FakeHost f;
+    f.dates = {{"s.rad", 100}};
+    Variables v = settings(std::string("scene= s.rad\nview= X\n") + extra);
+    RunSettings rs;
+    rs.rif_name = "t.rif";
+    rs.show_variables = true;
+    try {
+      runRad(v, rs, f.host());
+      ADD_FAILURE() << extra;
+    } catch (const rad::FormatError& e) {
+      EXPECT_NE(std::string(e.what()).find("t.rif:3: bad value for variable"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(f.shown.empty()) << extra;
+    EXPECT_TRUE(f.output.empty()) << extra;
+  }
+}
+
 TEST(Executive, MissingFilesAndViews) {
   FakeHost f;
   Variables v = settings(kRif);

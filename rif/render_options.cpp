@@ -139,7 +139,9 @@ void tableQuality(const Variables& vars, double cube_size, const QualityTable& t
   addArg(po, t.pt);
   addArg(op, penumbras ? t.ds_penumbras : t.ds_plain);
   addArg(op, t.direct);
-  const int bounces = leadingInt(vars.value(Var::kIndirect)) + t.extra_bounce;
+  // Radiance adds in int; kept defined at INDIRECT's largest values.
+  const int indirect = leadingInt(vars.value(Var::kIndirect));
+  const int bounces = indirect > std::numeric_limits<int>::max() - t.extra_bounce ? indirect : indirect + t.extra_bounce;
   r.overture = bounces;
   if (t.extra_bounce != 0 || bounces != 0) op += formatInt(" -ab %d", bounces);
   if (vars.defined(Var::kAmbFile))
