@@ -185,7 +185,9 @@ TEST(Executive, FailuresStopWithRadsMessage) {
 }
 
 TEST(Executive, BadValuesBeforeAnyStep) {
-  for (const char* extra : {"RES= big\n", "REPORT= often\n", "UP= W\n", "ZONE= I 0 1\n", "ZONE= Q 0 1 0 1 0 1\n"}) {
+  // With ZONE given (without it, its default needs the octree, built first).
+  for (const char* extra : {"RES= big\nZONE= I 0 1 0 1 0 1\n", "REPORT= often\nZONE= I 0 1 0 1 0 1\n",
+                            "UP= W\nZONE= I 0 1 0 1 0 1\n", "ZONE= I 0 1\n", "ZONE= Q 0 1 0 1 0 1\n"}) {
     FakeHost f;
     f.dates = {{"s.rad", 100}};
     Variables v = settings(std::string("scene= s.rad\nview= X\n") + extra);
