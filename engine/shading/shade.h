@@ -78,6 +78,7 @@ class RayEngine {
     // Radiance's cext: the extinction coefficient per unit distance (per
     // channel) of the medium the ray travels in, inherited by its children.
     rad::Color extinction;
+    ClipState clip;               // antimatter's clipping set and crossings (clip_set.h)
   };
   struct Result {
     rad::Color color;
@@ -166,6 +167,9 @@ class RayEngine {
                        const Path& path, Sampler& sampler, const Split* split) const;
   Result shadeBrtdf(const BrtdfMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                     const Path& path, Sampler& sampler, const Split* split) const;
+  // antimatter (antimatter.cpp).
+  Result shadeAntimatter(const AntimatterMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                         const Path& path, Sampler& sampler, const Split* split) const;
 
   // One specular child ray of component `id` at `hit` (glass's, BRTDfunc's,
   // plastic's pure reflection and transmission): notes the coefficient and,
