@@ -46,6 +46,11 @@ struct RenderOptions {
   // Where function files, data files, pictures and fonts (and rayinit.cal)
   // are found: RAYPATH, then the toolchain's own library.
   std::string function_path = rad::withToolchainLibrary(rad::kDefaultRaypath);
+  // The global participating medium (m_mist.c, rayparticipate()).
+  rad::Color medium_extinction{0.f, 0.f, 0.f};  // -me: per unit length
+  rad::Color medium_albedo{0.f, 0.f, 0.f};      // -ma: 0..1
+  double medium_eccentricity = 0.0;             // -mg: Henyey-Greenstein g
+  double medium_sampling = 0.0;                 // -ms: distance between in-scattering samples (0: one)
   // Limits.
   int max_reflections = 7;     // -lr (<= 0: Russian roulette, see rpict-options.md §5)
   double min_weight = 1e-4;    // -lw

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/geometry/instance_geometry.h"
+#include "engine/medium.h"
 #include "engine/ray.h"
 #include "engine/render_options.h"
 #include "engine/sampler.h"
@@ -54,6 +55,12 @@ struct PrimaryHit {
   // same value whether it is computed alone or with all the others.
   Sampler sampler;
   double travelled = 0;  // distance from the eye to ray.origin_world (0 unless passed through)
+  // The medium the primary ray arrives in (its scattering sources copied
+  // here), and what the medium between the eye and the hit does to the
+  // light from it (medium.h).
+  Medium medium;
+  ScatterSources scatter;
+  PrimaryMedium segments;
 };
 
 // A primary ray's components, computed for the components in the mask (the

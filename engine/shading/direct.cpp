@@ -37,8 +37,9 @@ rad::Color RayEngine::sourceRadiance(int index, const Ray& ray, const Path& path
     const Vec3 dir = (ray.dir_world + 2.0 * rod * n).normalized();
     Path relayed = path;
     relayed.eye_distance += *t;
-    return mul(m->color,
-               sourceRadiance(s.parent, rayFrom(ray.origin_world + *t * ray.dir_world, dir), relayed, depth + 1));
+    const rad::Color value =
+        mul(m->color, sourceRadiance(s.parent, rayFrom(ray.origin_world + *t * ray.dir_world, dir), relayed, depth + 1));
+    return path.medium.present() ? mul(value, transmittance(path.medium, *t, path.ancestry & kShadowBits)) : value;
   }
   SurfaceHit hit;
   hit.object = s.object;
@@ -58,17 +59,22 @@ rad::Color RayEngine::sourceRadiance(int index, const Ray& ray, const Path& path
   // at the point the shadow ray reaches.
   const std::int32_t modifier = scene_.objects()[static_cast<std::size_t>(s.object)].modifier;
   const Patterns::Entry& e = patterns_.entry(modifier);
-  if (e.before_count == 0 && e.after_count == 0) return m.radiance;
+  // The medium between here and the source (srcvalue()'s rayparticipate()).
+  const auto in_medium = [&](const rad::Color& value) {
+    return path.medium.present() ? mul(value, transmittance(path.medium, hit.t, path.ancestry & kShadowBits))
+                                 : value;
+  };
+  if (e.before_count == 0 && e.after_count == 0) return in_medium(m.radiance);
   hit.point_world = ray.origin_world + hit.t * ray.dir_world;
   PatternState state;
   const PatternHit at = patternHit(ray, hit, path);
   patterns_.applyBefore(e, at, state);
   patterns_.applyAfter(e, at, state);
-  return mul(m.radiance, state.color);
+  return in_medium(mul(m.radiance, state.color));
 }
 
 void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, Accum& accum,
-                       Sampler& sampler, SourceCoefficient coefficient) const {
+                       Sampler& sampler, SourceCoefficient coefficient, double shadow_weight) const {
   if (lights_.sources.empty()) return;
   const ScratchLease lease;
   DirectScratch& scratch = lease.scratch();
@@ -82,7 +88,7 @@ void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, 
   // Every source sample with a non-zero coefficient, and its unoccluded value.
   std::array<SourceSample, kMaxSourceParts> samples;
   for (int s = 0; s < static_cast<int>(lights_.sources.size()); ++s) {
-    const int n = sampleSource(lights_, s, point, path.weight, options_, materials_, sampler, samples.data());
+    const int n = sampleSource(lights_, s, point, shadow_weight, options_, materials_, sampler, samples.data());
     for (int k = 0; k < n; ++k) {
       const SourceSample& sample = samples[static_cast<std::size_t>(k)];
       const rad::Color coef = coefficient(sample.dir_world, sample.solid_angle_sr);
@@ -139,11 +145,13 @@ void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, 
     if (const auto hit = intersect_(ray); hit && (hit->object != source.object || (source.flags & kSrcVirtual))) {
       // Something else first (or a mirror relaying an image): follow the
       // shadow ray through whatever lets it pass.
-      const Result r = shadeHit(ray, *hit, shadow, sampler, nullptr);
-      if (meanChannel(r.color) <= kTiny)
+      Result r = shadeHit(ray, *hit, shadow, sampler, nullptr);
+      if (meanChannel(r.color) <= kTiny) {
         blocked = true;
-      else
+      } else {
+        participate(r, ray, hit->t, shadow, sampler, nullptr);  // the medium before that surface
         c.value = mul(r.color, c.coef);
+      }
     }
     if (!blocked) {
       accum.add(ComponentId::direct, c.value);
@@ -165,12 +173,13 @@ void RayEngine::directAt(const SurfaceHit& hit, const Vec3& normal, const Path& 
   if (split && !split->wants(ComponentId::direct)) return;
   Path here = path;
   here.eye_distance += hit.t;
+  const double shadow_weight = path.weight * weightAfter(path.medium, hit.t);
   if (!split) {
-    direct(hit.point_world, normal, here, acc, sampler, coefficient);
+    direct(hit.point_world, normal, here, acc, sampler, coefficient, shadow_weight);
     return;
   }
   Accum own{{}, split};
-  direct(hit.point_world, normal, here, own, sampler, coefficient);
+  direct(hit.point_world, normal, here, own, sampler, coefficient, shadow_weight);
   acc.total += own.total;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "engine/medium.h"
 #include "parser/error.h"
 
 namespace engine {
@@ -20,7 +21,7 @@ constexpr std::array kSupported{
     Type::brightfunc, Type::colorfunc, Type::texfunc, Type::mixfunc, Type::brightdata, Type::colordata,
     Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
     Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
-    Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
+    Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata, Type::mist,
 };
 
 // The colour in real arguments first .. first + 2.
@@ -103,8 +104,41 @@ BrtdfMaterial decodeBrtdf(const parser::Scene& scene, const parser::Object& o, F
   return m;
 }
 
+// mist: N source names, 0, 0 or 3 ext_r ext_g ext_b [albedo_r albedo_g
+// albedo_b [g]] (m_mist.c). Radiance takes any numbers; values that make no
+// physical sense (they would brighten or blacken pictures by accident) are
+// refused here, naming the object.
+MistMaterial decodeMist(const parser::Scene& scene, const parser::Object& o) {
+  const std::size_t n = o.reals.size();
+  if (n != 0 && n != 3 && n != 6 && n != 7) fail(scene, o, "bad number of arguments (0, 3, 6 or 7 reals)");
+  if (o.strings.size() > static_cast<std::size_t>(kMaxScatterSources))
+    fail(scene, o, "too many light sources (at most " + std::to_string(kMaxScatterSources) + ")");
+  MistMaterial m;
+  m.source_names = o.strings;
+  if (n >= 3) {
+    m.has_extinction = true;
+    m.extinction = colorOf(o);
+    for (int i = 0; i < 3; ++i)
+      if (!(o.reals[static_cast<std::size_t>(i)] >= 0)) fail(scene, o, "negative extinction coefficient");
+  }
+  if (n >= 6) {
+    m.has_albedo = true;
+    m.albedo = colorOf(o, 3);
+    for (std::size_t i = 3; i < 6; ++i)
+      if (!(o.reals[i] >= 0 && o.reals[i] <= 1)) fail(scene, o, "scattering albedo outside 0..1");
+  }
+  if (n == 7) {
+    m.has_eccentricity = true;
+    m.eccentricity = o.reals[6];
+    if (!(m.eccentricity > -1 && m.eccentricity <= 1)) fail(scene, o, "scattering eccentricity outside (-1, 1]");
+  }
+  return m;
+}
+
 MaterialParams decode(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
   switch (o.type) {
+    case Type::mist:
+      return decodeMist(scene, o);
     case Type::plasfunc:
     case Type::metfunc:
     case Type::transfunc:
@@ -186,12 +220,14 @@ MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& funct
   if (auto message = scene.firstUnsupported(kSupported)) throw parser::SceneError(*message);
   const auto& objects = scene.objects();
   MaterialTable table;
+  std::int32_t mist_count = 0;
   table.slot_.assign(objects.size(), -1);
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const parser::Object& o = objects[i];
     if (!parser::isMaterial(o.type)) continue;
     MaterialParams params = decode(scene, o, functions);
     if (std::holds_alternative<std::monostate>(params)) continue;
+    if (auto* mist = std::get_if<MistMaterial>(&params)) mist->sources = mist_count++;
     table.slot_[i] = static_cast<std::int32_t>(table.params_.size());
     table.params_.push_back(std::move(params));
   }
@@ -199,7 +235,7 @@ MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& funct
 }
 
 bool isTransparent(const MaterialParams& m) {
-  if (std::holds_alternative<GlassMaterial>(m)) return true;
+  if (std::holds_alternative<GlassMaterial>(m) || std::holds_alternative<MistMaterial>(m)) return true;
   if (const auto* n = std::get_if<NormalMaterial>(&m)) return n->has_transmission;
   if (const auto* b = std::get_if<BrtdfMaterial>(&m)) return b->transparent;
   return false;

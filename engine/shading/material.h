@@ -98,8 +98,21 @@ struct BrtdfMaterial {
   FunctionTransform transform;
 };
 
+// mist (Radiance's m_mist): the boundary of a volume whose extinction adds
+// to the medium inside it, with its own albedo and eccentricity when given,
+// and the light sources whose light scatters inside it (object names, a
+// relayed source as "mirror>source"; resolved once the sources are known).
+struct MistMaterial {
+  rad::Color extinction{0.f, 0.f, 0.f};
+  rad::Color albedo{0.f, 0.f, 0.f};
+  double eccentricity = 0;
+  bool has_extinction = false, has_albedo = false, has_eccentricity = false;
+  std::span<const std::string_view> source_names;
+  std::int32_t sources = -1;  // index of its list in RayEngine's table
+};
+
 using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
-                                    FunctionMaterial, BrtdfMaterial>;
+                                    FunctionMaterial, BrtdfMaterial, MistMaterial>;
 
 // The decoded material of every scene object: material objects (and aliases
 // standing for one) have theirs, every other object std::monostate. Only

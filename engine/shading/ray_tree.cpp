@@ -20,11 +20,26 @@ namespace {
 // The path of a primary ray arriving at a recorded first hit: the trans
 // ancestry bit of pass-through surfaces is not recorded since nothing tests
 // it (only shadow, ambient and specular bits change how surfaces shade).
-Path primaryPath(double travelled) {
+Path primaryPath(double travelled, const Medium& medium) {
   Path p;
   p.ancestry = bit(RayKind::primary);
   p.eye_distance = travelled;
+  p.medium = medium;
   return p;
+}
+
+// srcmatch(): whether source `s` is the one `id` names: an emitting
+// surface's name, or for a relayed source the relaying surfaces' names,
+// each followed by '>', then the source's.
+bool sourceMatches(const parser::Scene& scene, const LightSources& lights, std::int32_t s, std::string_view id) {
+  for (std::size_t cut; (cut = id.find('>')) != std::string_view::npos; id.remove_prefix(cut + 1)) {
+    const LightSource& relay = lights.sources[static_cast<std::size_t>(s)];
+    if (!(relay.flags & kSrcVirtual) || scene.objects()[static_cast<std::size_t>(relay.object)].name != id.substr(0, cut))
+      return false;
+    s = relay.parent;
+  }
+  const LightSource& source = lights.sources[static_cast<std::size_t>(s)];
+  return !(source.flags & kSrcVirtual) && scene.objects()[static_cast<std::size_t>(source.object)].name == id;
 }
 
 }  // namespace
@@ -40,6 +55,25 @@ RayEngine::RayEngine(const parser::Scene& scene, const RenderOptions& options, I
       patterns_(scene, options.function_path,
                 [&](FunctionCompiler& functions) { materials_ = buildMaterials(scene, functions); }) {
   lights_ = buildLightSources(scene, materials_, options_);
+  scatter_options_ = options_;
+  scatter_options_.source_subdivision = 0;  // one sample of the whole source
+  // Each mist's sources by name, the last source of a name (as Radiance looks
+  // them up); unknown and repeated names are left out, as Radiance does
+  // after its warning.
+  for (std::size_t i = 0; i < scene.objects().size(); ++i) {
+    const auto* mist = std::get_if<MistMaterial>(&materials_[i]);
+    if (!mist) continue;
+    if (mist_sources_.size() <= static_cast<std::size_t>(mist->sources))
+      mist_sources_.resize(static_cast<std::size_t>(mist->sources) + 1);
+    ScatterSources& list = mist_sources_[static_cast<std::size_t>(mist->sources)];
+    for (const std::string_view name : mist->source_names) {
+      for (auto s = static_cast<std::int32_t>(lights_.sources.size()); s-- > 0;) {
+        if (!sourceMatches(scene, lights_, s, name)) continue;
+        if (!list.contains(s)) list.index[static_cast<std::size_t>(list.count++)] = s;
+        break;
+      }
+    }
+  }
   if (options_.max_reflections <= 0 && options_.min_weight <= 0)
     throw parser::SceneError("zero ray weight in Russian roulette (-lr <= 0 needs -lw > 0)");
   if (options_.ambient_bounces > 0 && options_.ambient_divisions > 0) {
@@ -66,10 +100,14 @@ TraceResult RayEngine::trace(const Ray& ray, const RayState& state, Sampler& sam
   path.ancestry = bit(state.kind) | (state.diffuse_ancestry ? bit(RayKind::rambient) : 0);
   path.weight = state.weight;
   path.level = state.reflection_level;
+  path.medium = globalMedium();
   if (state.kind == RayKind::primary) {  // as tpict and capict compute it
     Components split;
-    const Split s{&split};
+    PrimaryMedium medium;
+    Split s{&split};
+    s.medium = &medium;
     const Result r = traceRay(ray, path, sampler, &s);
+    applyPrimaryMedium(medium, split, nullptr, true);
     return {split.total(), r.distance};
   }
   const Result r = traceRay(ray, path, sampler, nullptr);
@@ -78,19 +116,23 @@ TraceResult RayEngine::trace(const Ray& ray, const RayState& state, Sampler& sam
 
 Components RayEngine::traceComponents(const Ray& ray, Sampler& sampler, double* distance) const {
   Components split;
-  const Split s{&split};
-  const Result r = traceRay(ray, primaryPath(0.0), sampler, &s);
+  PrimaryMedium medium;
+  Split s{&split};
+  s.medium = &medium;
+  const Result r = traceRay(ray, primaryPath(0.0, globalMedium()), sampler, &s);
+  applyPrimaryMedium(medium, split, nullptr, true);
   if (distance) *distance = r.distance;
   return split;
 }
 
 std::optional<PrimaryHit> RayEngine::tracePrimary(const Ray& ray, const Sampler& sampler) const {
-  PrimaryHit first{ray, SurfaceHit{}, sampler};
+  PrimaryHit first{ray, SurfaceHit{}, sampler, 0.0, Medium{}, ScatterSources{}, PrimaryMedium{}};
   bool captured = false;
   Components unused;
-  const Split s{&unused, nullptr, 0, &first, &captured};
+  Split s{&unused, nullptr, 0, &first, &captured};
+  s.medium = &first.segments;
   Sampler scratch = sampler;  // pass-throughs draw nothing; kept apart anyway
-  traceRay(ray, primaryPath(0.0), scratch, &s);
+  traceRay(ray, primaryPath(0.0, globalMedium()), scratch, &s);
   if (!captured) return std::nullopt;
   return first;
 }
@@ -99,16 +141,35 @@ ComponentSample RayEngine::shadeComponents(const PrimaryHit& first, ComponentMas
   ComponentSample out;
   const Split s{&out.radiance, &out.coefficient, mask & kAllComponents, nullptr, nullptr, &out.variance};
   Sampler sampler = first.sampler;
-  shadeHit(first.ray, first.hit, primaryPath(first.travelled), sampler, &s);
+  Path path = primaryPath(first.travelled, first.medium);
+  path.medium.sources = first.scatter.count > 0 ? &first.scatter : nullptr;
+  shadeHit(first.ray, first.hit, path, sampler, &s);
+  applyPrimaryMedium(first.segments, out.radiance, &out.coefficient, s.wants(ComponentId::direct));
   out.coefficient[static_cast<std::size_t>(ComponentId::direct)] = {1.f, 1.f, 1.f};
   return out;
 }
 
 RayEngine::Result RayEngine::traceRay(const Ray& ray, const Path& path, Sampler& sampler, const Split* split) const {
   ray_count_.add();
-  if (const auto hit = intersect_(ray)) return shadeHit(ray, *hit, path, sampler, split);
-  if (std::isfinite(ray.tmax)) return {};  // stopped by the aft clipping plane (-va): black, not the sky
-  return escape(ray, path, sampler, split);
+  if (!path.medium.present()) {
+    if (const auto hit = intersect_(ray)) return shadeHit(ray, *hit, path, sampler, split);
+    if (std::isfinite(ray.tmax)) return {};  // stopped by the aft clipping plane (-va): black, not the sky
+    return escape(ray, path, sampler, split);
+  }
+  // In a medium: the segment's extinction and in-scattering once what lies
+  // behind it is known (rayparticipate()); a primary segment draws from its
+  // stream as it was here.
+  Sampler at_start = split && split->medium ? sampler : Sampler(0, 0);
+  Result r;
+  double length = kHuge;
+  if (const auto hit = intersect_(ray)) {
+    r = shadeHit(ray, *hit, path, sampler, split);
+    length = hit->t;
+  } else if (!std::isfinite(ray.tmax)) {
+    r = escape(ray, path, sampler, split);
+  }
+  participate(r, ray, length, path, split && split->medium ? at_start : sampler, split);
+  return r;
 }
 
 RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler,
@@ -158,6 +219,7 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, EmitterMaterial>) return shadeEmitter(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, FunctionMaterial>) return shadeFunction(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, BrtdfMaterial>) return shadeBrtdf(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, MistMaterial>) return shadeMist(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);
@@ -307,6 +369,9 @@ bool RayEngine::spawn(const Path& parent, double parent_t, RayKind kind, rad::Co
   child.ancestry |= bit(kind);
   child.weight = parent.weight * rw;
   child.eye_distance = parent.eye_distance + parent_t;
+  // The medium the parent crossed lowers the child's weight (rayorigin()'s
+  // estimate, on the least extinguished channel).
+  child.weight *= weightAfter(parent.medium, parent_t);
   if (bit(kind) & kReflectedBits) {
     ++child.level;
     child.aimed_source = -1;

@@ -14,6 +14,7 @@
 #include "engine/ambient/ambient.h"
 #include "engine/shading/components.h"
 #include "engine/shading/light_source.h"
+#include "engine/medium.h"
 #include "engine/shading/material.h"
 #include "engine/shading/pattern.h"
 #include "engine/ray.h"
@@ -75,10 +76,14 @@ class RayEngine {
     // estimates at ambient depth 0 add to it: deeper ones' noise is in the
     // spread of the samples above them.
     double* noise_sink = nullptr;
+    Medium medium;                // the participating medium the ray travels in (medium.h)
   };
   struct Result {
     rad::Color color;
     double distance = kHuge;      // effective distance (rpict -z); kHuge when nothing was hit
+    // The medium's effect on the segment that arrived here is already in
+    // `color` (a mist shader that learnt the ray had started inside it).
+    bool participated = false;
   };
   struct Accum;
   // A primary ray's component split, carried down to its first shaded hit
@@ -95,6 +100,9 @@ class RayEngine {
     // Filled when non-null: each component's Monte Carlo variance (see
     // ComponentSample::variance).
     std::array<double, kComponentCount>* variance = nullptr;
+    // Where the medium of the segments before the first hit goes (applied
+    // to the split once the first hit is shaded; null: no medium).
+    PrimaryMedium* medium = nullptr;
     bool wants(ComponentId id) const { return (mask & componentBit(id)) != 0; }
   };
 
@@ -149,6 +157,25 @@ class RayEngine {
                        const Path& path, Sampler& sampler, const Split* split) const;
   Result shadeBrtdf(const BrtdfMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                     const Path& path, Sampler& sampler, const Split* split) const;
+  // mist (mist.cpp): the ray goes on with the volume's medium added or
+  // taken away.
+  Result shadeMist(const MistMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                   const Path& path, Sampler& sampler, const Split* split) const;
+  // rayparticipate() for the segment of `ray` of length `length` in
+  // path.medium: extinction of `r.color`, ambient and source light scattered
+  // in. Below the first hit it changes r.color with `sampler`'s numbers; on
+  // a primary segment (split->medium set) it composes into the split's
+  // record, drawing from a fork of `sampler` (the stream as it was when the
+  // segment started). Does nothing when r.participated is set, and clears it.
+  void participate(Result& r, const Ray& ray, double length, const Path& path, Sampler& sampler,
+                   const Split* split) const;
+  // srcscatter(): the light of path.medium's sources scattered into the segment.
+  rad::Color sourceScatter(const Ray& ray, double length, const Path& path, Sampler& sampler) const;
+  // The medium a primary ray starts in (-me -ma -mg).
+  Medium globalMedium() const;
+  // A primary ray's split once traced: the medium before its first hit applied.
+  static void applyPrimaryMedium(const PrimaryMedium& m, Components& radiance,
+                                 std::array<rad::Color, kComponentCount>* coefficient, bool wants_direct);
 
   // One specular child ray of component `id` at `hit` (glass's, BRTDfunc's,
   // plastic's pure reflection and transmission): notes the coefficient and,
@@ -191,8 +218,10 @@ class RayEngine {
   };
   // direct(): adds every source's contribution at `point`, shadow-tested
   // adaptively (-dt, -dc); `normal` faces the arriving ray.
+  // `shadow_weight`: the shadow rays' weight (the path's, less the medium's
+  // estimate up to the point), which sets how finely sources are split.
   void direct(const Vec3& point_world, const Vec3& normal_world, const Path& path, Accum& accum,
-              Sampler& sampler, SourceCoefficient coefficient) const;
+              Sampler& sampler, SourceCoefficient coefficient, double shadow_weight) const;
   // A material's direct light at `hit` (`normal` facing the arriving ray),
   // added to `acc` when the split wants it. At a first hit the shadow-test
   // threshold (-dt) sees the direct light only, so that the direct
@@ -212,6 +241,10 @@ class RayEngine {
   // Per modifier index: the surface's material fails -ae/-ai (use -av only).
   std::vector<char> ambient_excluded_;
   mutable ShardedCounter ray_count_;
+  // Each mist material's light sources (MistMaterial::sources indexes it).
+  std::vector<ScatterSources> mist_sources_;
+  // The options srcscatter() samples a source with: one part (nopart()).
+  RenderOptions scatter_options_;
 };
 
 }  // namespace engine

@@ -107,6 +107,9 @@ inline bool capture(const Split* split, const Ray& ray, const SurfaceHit& hit, c
   split->capture->ray = ray;
   split->capture->hit = hit;
   split->capture->travelled = path.eye_distance;
+  split->capture->medium = path.medium;
+  split->capture->scatter = path.medium.sources ? *path.medium.sources : ScatterSources{};
+  split->capture->medium.sources = nullptr;
   *split->captured = true;
   return true;
 }

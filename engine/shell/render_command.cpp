@@ -22,10 +22,12 @@ namespace {
 struct Unsupported {
   double pixel_motion = 0.0;       // -pm
   double pixel_dof = 0.0;          // -pd
-  double mist_extinction[3] = {0, 0, 0};  // -me
-  double mist_albedo[3] = {0, 0, 0};      // -ma
-  double mist_eccentricity = 0.0;         // -mg
-  double mist_sampling = 0.0;             // -ms
+};
+
+// The global medium's options, checked once parsed.
+struct MediumOptions {
+  double extinction[3] = {0, 0, 0};  // -me
+  double albedo[3] = {0, 0, 0};      // -ma
 };
 
 rad::OptionEntry flag(const std::string& name, std::function<void()> set, std::function<bool()> is_set,
@@ -89,6 +91,7 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
   PictureOptions& pic = cmd.picture;
   RenderOptions& ro = cmd.render;
   Unsupported unsupported;
+  MediumOptions medium;
   double av[3] = {0, 0, 0};
 
   rad::OptionParser p(program);
@@ -134,11 +137,10 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
   p.add(ambientList("-aE", false, true, ro, cmd.raypath));
   p.add(ambientList("-ai", true, false, ro, cmd.raypath));
   p.add(ambientList("-aI", true, true, ro, cmd.raypath));
-  p.addReals("-me", std::span<double>(unsupported.mist_extinction, 3), "mist extinction coefficient",
-             "%.2e");
-  p.addReals("-ma", std::span<double>(unsupported.mist_albedo, 3), "mist scattering albedo");
-  p.addReal("-mg", &unsupported.mist_eccentricity, "mist scattering eccentricity");
-  p.addReal("-ms", &unsupported.mist_sampling, "mist sampling distance");
+  p.addReals("-me", std::span<double>(medium.extinction, 3), "mist extinction coefficient", "%.2e");
+  p.addReals("-ma", std::span<double>(medium.albedo, 3), "mist scattering albedo");
+  p.addReal("-mg", &ro.medium_eccentricity, "mist scattering eccentricity");
+  p.addReal("-ms", &ro.medium_sampling, "mist sampling distance");
   p.addInt("-lr", &ro.max_reflections, "limit reflection");
   p.addReal("-lw", &ro.min_weight, "limit weight", "%.2e");
   p.addInt("-n", &pic.threads, "worker threads (0: all cores)");
@@ -158,8 +160,17 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
   };
   if (unsupported.pixel_motion != 0) refuse("-pm");
   if (unsupported.pixel_dof != 0) refuse("-pd");
-  for (int i = 0; i < 3; ++i)
-    if (unsupported.mist_extinction[i] != 0 || unsupported.mist_albedo[i] != 0) refuse("-me/-ma");
+  for (int i = 0; i < 3; ++i) {
+    if (!(medium.extinction[i] >= 0)) throw rad::FormatError("-me: negative extinction coefficient");
+    if (!(medium.albedo[i] >= 0 && medium.albedo[i] <= 1)) throw rad::FormatError("-ma: albedo outside 0..1");
+  }
+  if (!(ro.medium_eccentricity > -1 && ro.medium_eccentricity <= 1))
+    throw rad::FormatError("-mg: eccentricity outside (-1, 1]");
+  if (!(ro.medium_sampling >= 0)) throw rad::FormatError("-ms: negative sampling distance");
+  ro.medium_extinction = rad::Color(static_cast<float>(medium.extinction[0]), static_cast<float>(medium.extinction[1]),
+                                    static_cast<float>(medium.extinction[2]));
+  ro.medium_albedo = rad::Color(static_cast<float>(medium.albedo[0]), static_cast<float>(medium.albedo[1]),
+                                static_cast<float>(medium.albedo[2]));
   if (ro.irradiance) refuse("-i");
   if (pic.x_max_pixels <= 0 || pic.y_max_pixels <= 0)
     throw rad::FormatError("-x and -y must be positive");

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Renders the reference pictures of tests/mist_conformance_test.cpp with real
+# Radiance (rpict, oconv on PATH; RAYPATH holding Radiance's own library, for
+# rayinit.cal) and prints rpict's agreement with itself under other random
+# numbers (-u+; the lowest of three runs is the test's pass mark).
+# scenes.txt: one scene a line, its own options after its name.
+# Usage: RAYPATH=.:/path/to/radiance/lib ./make_references.sh [capict build dir]
+set -euo pipefail
+cd "$(dirname "$0")"
+build=${1:-../../../build}
+view="-vp 2 .2 1.6 -vd 0 1 -.15 -vh 75 -vv 65 -x 200 -y 200"
+render="-ab 0 -av .02 .02 .02 -ps 1 -pj 0 -dj 0"
+while read -r scene options; do
+  # The octree is made here, under a fixed name, so that the header rpict
+  # copies from it does not change from run to run.
+  oconv "$scene.rad" > "$scene.oct"
+  # shellcheck disable=SC2086
+  [ -e "${scene}_rpict.hdr" ] || rpict $view $render $options "$scene.oct" > "${scene}_rpict.hdr"
+  for run in 1 2 3; do
+    # shellcheck disable=SC2086
+    rpict $view $render $options -u+ "$scene.oct" > "/tmp/${scene}_u.$$.hdr"
+    echo "$scene: rpict -u+ against rpict ($run): $("$build/pcompare/pcompare" "/tmp/${scene}_u.$$.hdr" "${scene}_rpict.hdr" | head -1)"
+  done
+  rm -f "$scene.oct" "/tmp/${scene}_u.$$.hdr"
+done < scenes.txt
