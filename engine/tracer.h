@@ -61,6 +61,7 @@ struct PrimaryHit {
   Medium medium;
   ScatterSources scatter;
   PrimaryMedium segments;
+  double weight = 1;  // the arriving ray's weight (less than 1 when a mist's medium lowered it)
 };
 
 // A primary ray's components, computed for the components in the mask (the

@@ -220,6 +220,39 @@ pd sphere databall 0 0 4 3.3 2.2 1.2 .3
   }
 }
 
+// Mist and the global medium (issue 16): the extinction and in-scattering
+// along a view ray before its first hit go with the direct pass (they have
+// no material coefficient to factor out), the extinction also scales every
+// breakable component's coefficient. Every spacing 1 still gives tpict's
+// picture, with the eye inside a mist that names its sources (the view rays
+// learn it at the mist's boundary), a mist volume seen from outside, a
+// mirror and a plastic ball inside them, and the ambient calculation
+// (uncached).
+TEST_F(Capict, MistEverySpacingOneEqualsTpict) {
+  write("mist.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void plastic shiny 0 0 5 .7 .2 .1 .05 .02
+void mirror glassy 0 0 3 .8 .8 .8
+void spotlight warm 0 0 7 60 50 30 40 0 0 -1
+void light bulb_light 0 0 3 30 30 30
+!genbox wall room 4 4 3 -i
+warm ring spot 0 0 8 1.2 2.6 2.95 0 0 -1 0 .08
+bulb_light sphere bulb 0 0 4 3 1.5 2 .08
+shiny sphere ball 0 0 4 2.6 2.8 .4 .4
+glassy polygon mirror_pane 0 0 12 .2 3.9 .2  3.8 3.9 .2  3.8 3.9 2  .2 3.9 2
+void mist fog 1 spot 0 7 .12 .12 .12 .8 .8 .8 .2
+!genbox fog fogbox 3.98 3.98 2.98 | xform -t .01 .01 .01
+void mist ball_fog 1 bulb 0 6 .5 .35 .2 .9 .9 .9
+ball_fog sphere fog_ball 0 0 4 2.8 1.6 1.6 .7
+)");
+  for (const std::string& options : {std::string("-ab 0 -av .05 .05 .05 -ms .2"),
+                                     std::string("-ab 1 -aa 0 -ad 16 -as 0 -me .02 .02 .02 -ma .5 .5 .5")}) {
+    const rad::Picture t = render("tpict", options, "mist.rad");
+    const rad::Picture c = render("capict", options + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1", "mist.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << options;
+  }
+}
+
 // Narrow white plastic strips, 2-3 cells wide, between the corners of the
 // indirect pass (spacing 8), against nothing, in front of a mirror (which has
 // no breakable component) and in front of glass (which has only its

@@ -50,7 +50,7 @@ class AnalyticTracer final : public ComponentTracer {
     hit.point_world = Vec3(ray.origin_world.x(), ray.origin_world.y(), 0.0);
     hit.normal_world = Vec3(0, 0, 1);
     hit.object = scene_(uv.x(), uv.y()).object;
-    return PrimaryHit{ray, hit, sampler, 0.0, Medium{}, ScatterSources{}, PrimaryMedium{}};
+    return PrimaryHit{ray, hit, sampler, 0.0, Medium{}, ScatterSources{}, PrimaryMedium{}, 1.0};
   }
   ComponentSample shadeComponents(const PrimaryHit& hit, ComponentMask mask) const override {
     const Vec3 uv = position(hit.ray);

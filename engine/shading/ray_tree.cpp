@@ -126,7 +126,7 @@ Components RayEngine::traceComponents(const Ray& ray, Sampler& sampler, double* 
 }
 
 std::optional<PrimaryHit> RayEngine::tracePrimary(const Ray& ray, const Sampler& sampler) const {
-  PrimaryHit first{ray, SurfaceHit{}, sampler, 0.0, Medium{}, ScatterSources{}, PrimaryMedium{}};
+  PrimaryHit first{ray, SurfaceHit{}, sampler, 0.0, Medium{}, ScatterSources{}, PrimaryMedium{}, 1.0};
   bool captured = false;
   Components unused;
   Split s{&unused, nullptr, 0, &first, &captured};
@@ -143,6 +143,7 @@ ComponentSample RayEngine::shadeComponents(const PrimaryHit& first, ComponentMas
   Sampler sampler = first.sampler;
   Path path = primaryPath(first.travelled, first.medium);
   path.medium.sources = first.scatter.count > 0 ? &first.scatter : nullptr;
+  path.weight = first.weight;
   shadeHit(first.ray, first.hit, path, sampler, &s);
   applyPrimaryMedium(first.segments, out.radiance, &out.coefficient, s.wants(ComponentId::direct));
   out.coefficient[static_cast<std::size_t>(ComponentId::direct)] = {1.f, 1.f, 1.f};

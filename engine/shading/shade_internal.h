@@ -110,6 +110,7 @@ inline bool capture(const Split* split, const Ray& ray, const SurfaceHit& hit, c
   split->capture->medium = path.medium;
   split->capture->scatter = path.medium.sources ? *path.medium.sources : ScatterSources{};
   split->capture->medium.sources = nullptr;
+  split->capture->weight = path.weight;
   *split->captured = true;
   return true;
 }
