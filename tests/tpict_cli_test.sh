@@ -100,6 +100,14 @@ defaults)
   grep -qP '^-x  512      \t\t\t# x resolution$' d || fail "-x line"
   grep -qP '^-ab 0        \t\t\t# ambient bounces$' d || fail "-ab line"
   grep -qP '^-lw 1.00e-04\t\t\t# limit weight$' d || fail "-lw line"
+  # The medium's lines as rpict prints them, and the values given.
+  grep -qP '^-me 0.00e\+00 0.00e\+00 0.00e\+00\t# mist extinction coefficient$' d || fail "-me line"
+  grep -qP '^-ma 0.000000 0.000000 0.000000\t# mist scattering albedo$' d || fail "-ma line"
+  grep -qP '^-mg 0.000000\t\t\t# mist scattering eccentricity$' d || fail "-mg line"
+  grep -qP '^-ms 0.000000\t\t\t# mist sampling distance$' d || fail "-ms line"
+  "$CAPICT" -me .1 .2 .3 -ma .5 .5 .5 -mg .4 -ms .25 -defaults > d4 || fail "capict -defaults with the medium"
+  grep -qP '^-me 1.00e-01 2.00e-01 3.00e-01\t' d4 || fail "-me not shown"
+  grep -qP '^-mg 0.400000\t' d4 || fail "-mg not shown"
   "$TPICT" -ab 2 -vh 30 -defaults > d2 || fail "-defaults after options"
   grep -qP '^-ab 2 ' d2 || fail "-defaults does not show -ab 2"
   grep -qP '^-vh 30.000000\t' d2 || fail "-defaults does not show -vh 30"
@@ -113,6 +121,13 @@ errors)
   expect_fail_with 1 "command line error at '-x'" "$TPICT" -x abc room.rad
   expect_fail_with 1 "command line error at '-bvx'" "$TPICT" -bvx room.rad
   expect_fail_with 1 "option -pd not supported yet" "$TPICT" -pd .1 room.rad
+  # The global medium's options: out-of-range values are refused, with the option named.
+  expect_fail_with 1 "-me: negative extinction coefficient" "$TPICT" -me .1 -.1 .1 room.rad
+  expect_fail_with 1 "-ma: albedo outside 0..1" "$TPICT" -ma .5 1.5 .5 room.rad
+  expect_fail_with 1 "-mg: eccentricity outside (-1, 1]" "$CAPICT" -mg -1 room.rad
+  expect_fail_with 1 "-ms: negative sampling distance" "$APICT" -ms -1 room.rad
+  printf 'void mist m 0 0 6 .1 .1 .1 2 2 2\nm sphere s 0 0 4 0 0 0 1\n' > badmist.rad
+  expect_fail_with 1 "tpict: badmist.rad:1: mist 'm': scattering albedo outside 0..1" "$TPICT" badmist.rad
   expect_fail_with 1 "standard input: not an octree" "$TPICT" -vp 0 0 0 < /dev/null
   expect_fail_with 2 "tpict: missing.rad: cannot open file: No such file or directory" "$TPICT" missing.rad
   printf 'void plastic p 0 0 4 1 1 1 0\n' > bad.rad
