@@ -22,7 +22,10 @@ namespace engine {
 // part (their brdf is evaluated towards light sources only, in `direct`; no
 // specular rays), and BRTDfunc, the coated glazing of Radiance's glaze, as
 // glass: what it lets through is glass_transmission and its reflection
-// glass_reflection.
+// glass_reflection. The participating medium (mist, -me -ma) along a
+// primary ray before its first hit is part of `direct`, non-breakable: the
+// light it scatters in has no material coefficient at the hit to factor
+// out; its extinction multiplies every component and every coefficient.
 enum class ComponentId : std::uint8_t {
   direct,              // light sources (virtual ones included) and emission; function materials' brdf
   mirror,              // mirror reflection
