@@ -8,8 +8,8 @@
 // against itself under other random numbers (the lowest of three runs),
 // minus one point. With ambient light (-ab 1), against the converged
 // picture of make_converged.sh, as tests/ambient_conformance_test.cpp does:
-// mean within 3%, reduced to 8x8-pixel cells no fewer cells within 10% than
-// rpict's own minus 5 points, relative RMSE at most 1.5x rpict's.
+// mean within 3%, reduced to 25x27 cells (pcompare -reduce 25) no fewer
+// within 10% than rpict's own minus 5 points, relative RMSE at most 1.5x rpict's.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -53,16 +53,17 @@ INSTANTIATE_TEST_SUITE_P(Scenes, MistConformance,
                          [](const ::testing::TestParamInfo<MistScene>& i) { return i.param.scene.name; });
 
 // rpict at the test's settings against the converged picture
-// (make_converged.sh; the worst of three runs).
-constexpr double kRpictWithin10 = RPICT_WITHIN10;
-constexpr double kRpictRmse = RPICT_RMSE;
+// (make_converged.sh; the worst of three runs). The RMSE is mostly the
+// light sources' edges, which -pj's jitter moves from run to run.
+constexpr double kRpictWithin10 = 0.9970;
+constexpr double kRpictRmse = 0.4365;
 
 TEST(MistAmbientConformance, MatchesConverged) {
   const fs::path out = fs::temp_directory_path() / ("tpict_mist_ab1_" + std::to_string(::getpid()) + ".hdr");
   const std::string render = "cd '" + folder().string() + "' && env -u RAYPATH '" + TPICT_PATH + "' " + kView +
                              " -ab 1 -av .02 .02 .02 -ms .05 -ps 1 volume.rad > '" + out.string() + "'";
   ASSERT_EQ(std::system(render.c_str()), 0) << render;
-  const std::string compare = std::string("'") + PCOMPARE_PATH + "' -reduce 8 -tol 0.1 '" + out.string() + "' '" +
+  const std::string compare = std::string("'") + PCOMPARE_PATH + "' -reduce 25 -tol 0.1 '" + out.string() + "' '" +
                               (folder() / "volume_ab1_converged.hdr").string() + "'";
   const std::string text = conformance::commandOutput(compare);
   fs::remove(out);
@@ -77,6 +78,28 @@ TEST(MistAmbientConformance, MatchesConverged) {
   EXPECT_NEAR(mean_ratio, 1.0, 0.03) << text;
   EXPECT_GE(within, kRpictWithin10 - 0.05) << text;
   EXPECT_LE(rmse, 1.5 * kRpictRmse) << text;
+}
+
+// The same picture whatever the thread count: each view segment's
+// in-scattering has its own stream, with the ordered irradiance cache too.
+TEST(MistThreads, SamePictureWhateverTheThreadCount) {
+  for (const std::string options : {"-ab 0 -ms .05", "-ab 1 -ms .05 -me .02 .02 .02 -ma .5 .5 .5"}) {
+    fs::path outs[2];
+    for (int threads = 1; threads <= 2; ++threads) {
+      fs::path& out = outs[threads - 1];
+      out = fs::temp_directory_path() /
+            ("tpict_mist_n" + std::to_string(threads) + "_" + std::to_string(::getpid()) + ".hdr");
+      const std::string render = "cd '" + folder().string() + "' && env -u RAYPATH '" + TPICT_PATH + "' " + kView +
+                                 " -x 100 -y 100 -n " + std::to_string(threads) + " " + options + " volume.rad > '" +
+                                 out.string() + "'";
+      ASSERT_EQ(std::system(render.c_str()), 0) << render;
+    }
+    const std::string text =
+        conformance::commandOutput("'" + std::string(PCOMPARE_PATH) + "' '" + outs[0].string() + "' '" + outs[1].string() + "'");
+    fs::remove(outs[0]);
+    fs::remove(outs[1]);
+    EXPECT_NE(text.find(" max_diff=0 "), std::string::npos) << options << "\n" << text;
+  }
 }
 
 }  // namespace

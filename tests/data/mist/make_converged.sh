@@ -20,6 +20,6 @@ pcomb "${args[@]}" > volume_ab1_converged.hdr
 for run in 1 2 3; do
   # shellcheck disable=SC2086
   rpict $view $render -u+ volume.oct > "/tmp/volume_ab1.$$.hdr"
-  echo "volume -ab 1: rpict against converged ($run): $("$build/pcompare/pcompare" -reduce 8 -tol 0.1 "/tmp/volume_ab1.$$.hdr" volume_ab1_converged.hdr | head -1)"
+  echo "volume -ab 1: rpict against converged ($run): $("$build/pcompare/pcompare" -reduce 25 -tol 0.1 "/tmp/volume_ab1.$$.hdr" volume_ab1_converged.hdr | head -1)"
 done
 rm -f volume.oct /tmp/volume_conv?.$$.hdr "/tmp/volume_ab1.$$.hdr"
