@@ -99,6 +99,9 @@ struct PrimaryMedium {
   rad::Color transmittance{1.f, 1.f, 1.f};
   rad::Color inscatter{0.f, 0.f, 0.f};
   std::uint32_t segments = 0;  // segments composed so far (each draws its own stream)
+  // The segment of the first shaded hit (the innermost) has been seen: it
+  // changes the split in place, the others compose here.
+  bool first_done = false;
 };
 
 }  // namespace engine

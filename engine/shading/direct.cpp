@@ -142,7 +142,8 @@ void RayEngine::direct(const Vec3& point, const Vec3& normal, const Path& path, 
     const Ray ray = rayFrom(point, c.dir_world);
     ray_count_.add();
     bool blocked = false;
-    if (const auto hit = intersect_(ray); hit && (hit->object != source.object || (source.flags & kSrcVirtual))) {
+    const auto hit = intersect_(ray);
+    if (hit && (hit->object != source.object || (source.flags & kSrcVirtual))) {
       // Something else first (or a mirror relaying an image): follow the
       // shadow ray through whatever lets it pass.
       Result r = shadeHit(ray, *hit, shadow, sampler, nullptr);

@@ -48,27 +48,49 @@ void RayEngine::applyPrimaryMedium(const PrimaryMedium& m, Components& radiance,
 
 void RayEngine::participate(Result& r, const Ray& ray, double length, const Path& path, Sampler& sampler,
                             const Split* split) const {
+  PrimaryMedium* record = split ? split->medium : nullptr;
+  const bool in_place = record && !record->first_done;
+  if (in_place) record->first_done = true;
   if (r.participated) {
     r.participated = false;
+    r.sets_extinction = false;
     return;
   }
-  const Medium& m = path.medium;
+  // A shader that knew better (a dielectric hit from inside) said which
+  // medium the ray came through: a clear one of that extinction.
+  Path own;
+  const Path* p = &path;
+  if (r.sets_extinction) {
+    r.sets_extinction = false;
+    own = path;
+    own.medium.extinction = r.extinction;
+    own.medium.albedo = {0.f, 0.f, 0.f};
+    own.medium.eccentricity = 0;
+    p = &own;
+  }
+  const Medium& m = p->medium;
   if (!m.present()) return;
-  const bool shadow = path.ancestry & kShadowBits;
+  const bool shadow = p->ancestry & kShadowBits;
   const rad::Color t = transmittance(m, length, shadow);
   rad::Color added;
-  PrimaryMedium* record = split ? split->medium : nullptr;
   if (!shadow && m.scatters()) {
     added = ambientInscatter(m, options_.ambient_value, t);
     if (record) {
-      Sampler stream = sampler.fork(kMediumStreamTag + record->segments);
-      added += sourceScatter(ray, length, path, stream);
+      Sampler stream = sampler.fork(in_place ? kMediumStreamTag - 1 : kMediumStreamTag + record->segments);
+      added += sourceScatter(ray, length, *p, stream);
     } else {
-      added += sourceScatter(ray, length, path, sampler);
+      added += sourceScatter(ray, length, *p, sampler);
     }
   }
   r.color = mul(r.color, t) + added;
-  if (record) {
+  if (in_place) {
+    // Everything the split holds came through this segment; what it
+    // scattered in is direct light.
+    for (auto& c : split->radiance->radiance) c = mul(c, t);
+    if (split->coefficient)
+      for (auto& c : *split->coefficient) c = mul(c, t);
+    if (split->wants(ComponentId::direct)) split->radiance->radiance[index(ComponentId::direct)] += added;
+  } else if (record) {
     record->transmittance = mul(record->transmittance, t);
     record->inscatter = mul(record->inscatter, t) + added;
     ++record->segments;

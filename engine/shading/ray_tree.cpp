@@ -144,7 +144,15 @@ ComponentSample RayEngine::shadeComponents(const PrimaryHit& first, ComponentMas
   Path path = primaryPath(first.travelled, first.medium);
   path.medium.sources = first.scatter.count > 0 ? &first.scatter : nullptr;
   path.weight = first.weight;
-  shadeHit(first.ray, first.hit, path, sampler, &s);
+  Result r = shadeHit(first.ray, first.hit, path, sampler, &s);
+  // The first hit's own segment, in place, as traceRay() does it (with the
+  // medium its shader may have said it came through), then the segments
+  // before it that tracePrimary() recorded.
+  PrimaryMedium own;
+  Split in_place = s;
+  in_place.medium = &own;
+  Sampler at_start = first.sampler;
+  participate(r, first.ray, first.hit.t, path, at_start, &in_place);
   applyPrimaryMedium(first.segments, out.radiance, &out.coefficient, s.wants(ComponentId::direct));
   out.coefficient[static_cast<std::size_t>(ComponentId::direct)] = {1.f, 1.f, 1.f};
   return out;
@@ -152,24 +160,23 @@ ComponentSample RayEngine::shadeComponents(const PrimaryHit& first, ComponentMas
 
 RayEngine::Result RayEngine::traceRay(const Ray& ray, const Path& path, Sampler& sampler, const Split* split) const {
   ray_count_.add();
-  if (!path.medium.present()) {
-    if (const auto hit = intersect_(ray)) return shadeHit(ray, *hit, path, sampler, split);
-    if (std::isfinite(ray.tmax)) return {};  // stopped by the aft clipping plane (-va): black, not the sky
-    return escape(ray, path, sampler, split);
-  }
-  // In a medium: the segment's extinction and in-scattering once what lies
-  // behind it is known (rayparticipate()); a primary segment draws from its
-  // stream as it was here.
+  // The segment's extinction and in-scattering once what lies behind it is
+  // known (rayparticipate()); a primary segment draws from its stream as it
+  // was here.
   Sampler at_start = split && split->medium ? sampler : Sampler(0, 0);
+  // The weight a first hit is reached with (a mist lowers it), as the ray
+  // arrives at it: a mixture's sides shade with shares of it.
+  if (split && split->capture) split->capture->weight = path.weight;
   Result r;
   double length = kHuge;
   if (const auto hit = intersect_(ray)) {
     r = shadeHit(ray, *hit, path, sampler, split);
     length = hit->t;
   } else if (!std::isfinite(ray.tmax)) {
-    r = escape(ray, path, sampler, split);
-  }
-  participate(r, ray, length, path, split && split->medium ? at_start : sampler, split);
+    r = escape(ray, path, sampler, split);  // an absorbing medium leaves nothing of a distant source
+  }  // else stopped by the aft clipping plane (-va): black, not the sky
+  if (path.medium.present() || r.sets_extinction || r.participated || (split && split->medium))
+    participate(r, ray, length, path, split && split->medium ? at_start : sampler, split);
   return r;
 }
 
@@ -221,6 +228,8 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, FunctionMaterial>) return shadeFunction(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, BrtdfMaterial>) return shadeBrtdf(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, MistMaterial>) return shadeMist(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, DielectricMaterial>)
+          return shadeDielectric(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);
@@ -351,11 +360,13 @@ RayEngine::Result RayEngine::escape(const Ray& ray, const Path& path, Sampler& s
 std::optional<RayEngine::SpecularChild> RayEngine::specularChild(ComponentId id, RayKind kind, rad::Color coef,
                                                                  const Ray& child_ray, const SurfaceHit& hit,
                                                                  const Path& path, Sampler& sampler,
-                                                                 const Split* split, Accum& acc) const {
+                                                                 const Split* split, Accum& acc,
+                                                                 const Medium* child_medium) const {
   noteCoefficient(split, id, coef);
   Path child;
   if (!computes(split, id) || !spawn(path, hit.t, kind, &coef, child, sampler)) return std::nullopt;
   routeNoise(split, id, child);
+  if (child_medium) child.medium = *child_medium;
   SpecularChild out{traceRay(child_ray, child, sampler, nullptr), {}};
   out.added = mul(out.traced.color, coef);
   acc.add(id, out.added);

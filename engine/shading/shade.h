@@ -84,6 +84,12 @@ class RayEngine {
     // The medium's effect on the segment that arrived here is already in
     // `color` (a mist shader that learnt the ray had started inside it).
     bool participated = false;
+    // Set by a shader that knows better which medium the ray came through
+    // (a dielectric hit from inside): `extinction` replaces the path's for
+    // the ray's own attenuation (Radiance's shader changing r->cext).
+    // traceRay consumes it: no Result it returns has it set.
+    rad::Color extinction;
+    bool sets_extinction = false;
   };
   struct Accum;
   // A primary ray's component split, carried down to its first shaded hit
@@ -146,6 +152,9 @@ class RayEngine {
   void normalDiffuse(const NormalHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
   rad::Color normalSourceCoefficient(const NormalHit& n, const Vec3& l, double omega) const;
   void normalDirect(const NormalHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
+  // dielectric and interface (dielectric.cpp).
+  Result shadeDielectric(const DielectricMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                         const Path& path, Sampler& sampler, const Split* split) const;
   Result shadeGlass(const GlassMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
                     Sampler& sampler, const Split* split) const;
   Result shadeMirror(const MirrorMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
@@ -162,11 +171,15 @@ class RayEngine {
   Result shadeMist(const MistMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                    const Path& path, Sampler& sampler, const Split* split) const;
   // rayparticipate() for the segment of `ray` of length `length` in
-  // path.medium: extinction of `r.color`, ambient and source light scattered
-  // in. Below the first hit it changes r.color with `sampler`'s numbers; on
-  // a primary segment (split->medium set) it composes into the split's
-  // record, drawing from a fork of `sampler` (the stream as it was when the
-  // segment started). Does nothing when r.participated is set, and clears it.
+  // path.medium (or, when a shader set it, r.extinction's clear medium):
+  // extinction of `r.color`, ambient and source light scattered in. Below
+  // the first hit it changes r.color with `sampler`'s numbers. On a primary
+  // segment (split->medium set) it draws from a fork of `sampler` (the
+  // stream as it was when the segment started): the segment of the first
+  // shaded hit changes the split in place (its components, coefficients,
+  // and its direct part gets the light scattered in), the segments before
+  // it compose into the split's record. Does nothing when r.participated is
+  // set; clears it and r.sets_extinction.
   void participate(Result& r, const Ray& ray, double length, const Path& path, Sampler& sampler,
                    const Split* split) const;
   // srcscatter(): the light of path.medium's sources scattered into the segment.
@@ -181,14 +194,16 @@ class RayEngine {
   // plastic's pure reflection and transmission): notes the coefficient and,
   // when the split wants the component and spawn() lets the ray go, traces
   // `child_ray` and adds its radiance times the coefficient (as spawn() left
-  // it) to `acc`; returns what it traced and what it added.
+  // it) to `acc`; returns what it traced and what it added. The child
+  // travels in `child_medium` when given, else the path's.
   struct SpecularChild {
     Result traced;
     rad::Color added;
   };
   std::optional<SpecularChild> specularChild(ComponentId id, RayKind kind, rad::Color coef, const Ray& child_ray,
                                              const SurfaceHit& hit, const Path& path, Sampler& sampler,
-                                             const Split* split, Accum& acc) const;
+                                             const Split* split, Accum& acc,
+                                             const Medium* child_medium = nullptr) const;
   // rayorigin(): the child's path; false when -lr/-lw (or roulette) stop it.
   // May scale `coef` (roulette survivors).
   bool spawn(const Path& parent, double parent_t, RayKind kind, rad::Color* coef, Path& child,
