@@ -17,6 +17,7 @@
 #include "engine/ray.h"
 #include "engine/render_options.h"
 #include "engine/sampler.h"
+#include "engine/shading/clip_set.h"
 #include "engine/shading/components.h"
 #include "parser/scene.h"
 #include "rad/color.h"
@@ -62,6 +63,7 @@ struct PrimaryHit {
   ScatterSources scatter;
   PrimaryMedium segments;
   double weight = 1;  // the arriving ray's weight (less than 1 when a mist's medium lowered it)
+  ClipState clip;        // what antimatter crossed on the way left the ray (clip_set.h)
 };
 
 // A primary ray's components, computed for the components in the mask (the

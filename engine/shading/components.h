@@ -30,6 +30,9 @@ namespace engine {
 // first hit is part of `direct`, non-breakable: the light it scatters in
 // has no material coefficient at the hit to factor out; its extinction
 // multiplies every component and every coefficient.
+// antimatter adds none: it only changes what a ray goes on to see (the
+// surfaces behind a hole it cuts split as their own materials do, a cut face
+// as its first modifier's material does).
 enum class ComponentId : std::uint8_t {
   direct,              // light sources (virtual ones included) and emission; function materials' brdf
   mirror,              // mirror reflection

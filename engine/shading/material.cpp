@@ -23,6 +23,7 @@ constexpr std::array kSupported{
     Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
     Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
     Type::dielectric, Type::interface, Type::mist,
+    Type::antimatter,
 };
 
 // The colour in real arguments first .. first + 2.
@@ -255,7 +256,8 @@ MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& funct
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const parser::Object& o = objects[i];
     if (!parser::isMaterial(o.type)) continue;
-    MaterialParams params = decode(scene, o, functions);
+    MaterialParams params = o.type == Type::antimatter ? MaterialParams{decodeAntimatter(scene, i, table.clip_slot_)}
+                                                       : decode(scene, o, functions);
     if (std::holds_alternative<std::monostate>(params)) continue;
     if (auto* mist = std::get_if<MistMaterial>(&params)) mist->sources = mist_count++;
     table.slot_[i] = static_cast<std::int32_t>(table.params_.size());

@@ -126,7 +126,7 @@ Components RayEngine::traceComponents(const Ray& ray, Sampler& sampler, double* 
 }
 
 std::optional<PrimaryHit> RayEngine::tracePrimary(const Ray& ray, const Sampler& sampler) const {
-  PrimaryHit first{ray, SurfaceHit{}, sampler, 0.0, Medium{}, ScatterSources{}, PrimaryMedium{}, 1.0};
+  PrimaryHit first{ray, SurfaceHit{}, sampler, 0.0, Medium{}, ScatterSources{}, PrimaryMedium{}, 1.0, {}};
   bool captured = false;
   Components unused;
   Split s{&unused, nullptr, 0, &first, &captured};
@@ -144,6 +144,7 @@ ComponentSample RayEngine::shadeComponents(const PrimaryHit& first, ComponentMas
   Path path = primaryPath(first.travelled, first.medium);
   path.medium.sources = first.scatter.count > 0 ? &first.scatter : nullptr;
   path.weight = first.weight;
+  path.clip = first.clip;
   Result r = shadeHit(first.ray, first.hit, path, sampler, &s);
   // The first hit's own segment, in place, as traceRay() does it (with the
   // medium its shader may have said it came through), then the segments
@@ -180,9 +181,21 @@ RayEngine::Result RayEngine::traceRay(const Ray& ray, const Path& path, Sampler&
   return r;
 }
 
-RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler,
+RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& arriving, Sampler& sampler,
                                       const Split* split) const {
   const std::int32_t modifier = shadingModifier(hit);
+  // A surface of a modifier some antimatter cuts: its transmitted children
+  // count the crossing, and a ray that ignores it passes straight through
+  // (raycont()).
+  const Path* noted = &arriving;
+  Path counted;
+  if (const int slot = materials_.clipSlot(modifier); slot >= 0) {
+    counted = arriving;
+    counted.clip.noteHit(slot, hit.rod(ray) > 0);
+    noted = &counted;
+    if (counted.clip.ignores(slot)) return passThrough(ray, hit, counted, sampler, split);
+  }
+  const Path& path = *noted;
   if (modifier == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
   const std::int32_t material = patterns_.entry(modifier).material;
   if (material == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
@@ -192,7 +205,7 @@ RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, con
   if (options_.irradiance && !(path.ancestry & ~(bit(RayKind::primary) | bit(RayKind::trans)))) {
     const MaterialParams& params = materials_[static_cast<std::size_t>(material)];
     if (isTransparent(params)) return passThrough(ray, hit, path, sampler, split);
-    if (!std::holds_alternative<EmitterMaterial>(params)) {
+    if (!std::holds_alternative<EmitterMaterial>(params) && !std::holds_alternative<AntimatterMaterial>(params)) {
       static constexpr auto kPiF = static_cast<float>(kPi);
       static constexpr NormalMaterial kLambertian{{kPiF, kPiF, kPiF}, 0, 0, 0, 0, false, false};
       return shadeNormal(kLambertian, Texturing{nullptr, PatternState{{1.f, 1.f, 1.f}, hit.perturbation}}, ray, hit,
@@ -230,6 +243,7 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, MistMaterial>) return shadeMist(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, DielectricMaterial>)
           return shadeDielectric(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, AntimatterMaterial>) return shadeAntimatter(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);
@@ -304,6 +318,7 @@ RayEngine::Result RayEngine::passThrough(const Ray& ray, const SurfaceHit& hit, 
   Path child = path;
   child.kind = RayKind::trans;
   child.ancestry |= bit(RayKind::trans);
+  child.clip = path.clip.child(true);
   child.eye_distance += hit.t;
   Result r = traceRay(continuation(ray, hit, ray.dir_world), child, sampler, split);
   r.distance = std::min(kHuge, hit.t + r.distance);
@@ -384,6 +399,7 @@ bool RayEngine::spawn(const Path& parent, double parent_t, RayKind kind, rad::Co
   // The medium the parent crossed lowers the child's weight (rayorigin()'s
   // estimate, on the least extinguished channel).
   child.weight *= weightAfter(parent.medium, parent_t);
+  child.clip = parent.clip.child(!(bit(kind) & kReflectedBits));
   if (bit(kind) & kReflectedBits) {
     ++child.level;
     child.aimed_source = -1;

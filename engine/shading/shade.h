@@ -77,6 +77,7 @@ class RayEngine {
     // spread of the samples above them.
     double* noise_sink = nullptr;
     Medium medium;                // the participating medium the ray travels in (medium.h)
+    ClipState clip;               // antimatter's clipping set and crossings (clip_set.h)
   };
   struct Result {
     rad::Color color;
@@ -189,6 +190,9 @@ class RayEngine {
   // A primary ray's split once traced: the medium before its first hit applied.
   static void applyPrimaryMedium(const PrimaryMedium& m, Components& radiance,
                                  std::array<rad::Color, kComponentCount>* coefficient, bool wants_direct);
+  // antimatter (antimatter.cpp).
+  Result shadeAntimatter(const AntimatterMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                         const Path& path, Sampler& sampler, const Split* split) const;
 
   // One specular child ray of component `id` at `hit` (glass's, BRTDfunc's,
   // plastic's pure reflection and transmission): notes the coefficient and,
