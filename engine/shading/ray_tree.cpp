@@ -54,7 +54,7 @@ RayEngine::RayEngine(const parser::Scene& scene, const RenderOptions& options, I
       // materials compile into the same program.
       patterns_(scene, options.function_path,
                 [&](FunctionCompiler& functions) { materials_ = buildMaterials(scene, functions); }) {
-  lights_ = buildLightSources(scene, materials_, options_);
+  lights_ = buildLightSources(scene, materials_, options_, &patterns_);
   scatter_options_ = options_;
   scatter_options_.source_subdivision = 0;  // one sample of the whole source
   // Each mist's sources by name, the last source of a name (as Radiance looks
@@ -244,6 +244,7 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, DielectricMaterial>)
           return shadeDielectric(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, AntimatterMaterial>) return shadeAntimatter(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, PrismMaterial>) return shadePrism(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);

@@ -190,6 +190,9 @@ class RayEngine {
   // A primary ray's split once traced: the medium before its first hit applied.
   static void applyPrimaryMedium(const PrimaryMedium& m, Components& radiance,
                                  std::array<rad::Color, kComponentCount>* coefficient, bool wants_direct);
+  // prism1, prism2 (prism.cpp).
+  Result shadePrism(const PrismMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                    const Path& path, Sampler& sampler, const Split* split) const;
   // antimatter (antimatter.cpp).
   Result shadeAntimatter(const AntimatterMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                          const Path& path, Sampler& sampler, const Split* split) const;
