@@ -132,7 +132,7 @@ errors)
   expect_fail_with 2 "tpict: missing.rad: cannot open file: No such file or directory" "$TPICT" missing.rad
   printf 'void plastic p 0 0 4 1 1 1 0\n' > bad.rad
   expect_fail_with 1 "tpict: bad.rad:1: plastic 'p': expected 5 real arguments, got 4" "$TPICT" bad.rad
-  printf 'void plastic p 0 0 5 1 1 1 0 0\nvoid mist a 0 0 0\na sphere s 0 0 4 0 0 0 1\n' > unsup.rad
+  printf 'void plastic p 0 0 5 1 1 1 0 0\nvoid aBSDF a 5 0 w.xml 0 1 0\n0\n0\na sphere s 0 0 4 0 0 0 1\n' > unsup.rad
   expect_fail_with 1 "not supported yet" "$TPICT" unsup.rad
   # antimatter cutting a modifier not defined before it (rpict only warns:
   # the hole would silently be missing).

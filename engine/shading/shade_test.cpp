@@ -372,11 +372,11 @@ TEST(Shade, DeterministicAndComponentsSum) {
 
 TEST(Shade, UnsupportedTypeNamesFirstUse) {
   try {
-    const World w("void plastic p 0 0 5 .5 .5 .5 0 0\nvoid mist pr 0 0 0\npr sphere s 0 0 4 0 0 0 1\n");
+    const World w("void plastic p 0 0 5 .5 .5 .5 0 0\nvoid aBSDF pr 5 0 w.xml 0 1 0\n0\n0\npr sphere s 0 0 4 0 0 0 1\n");
     (void)w.engine();
     FAIL() << "no error";
   } catch (const parser::SceneError& e) {
-    EXPECT_EQ(std::string(e.what()), "type 'mist' not supported yet: first used at t.rad:2");
+    EXPECT_EQ(std::string(e.what()), "type 'aBSDF' not supported yet: first used at t.rad:2");
   }
   EXPECT_THROW((void)World("void light l 0 0 3 1 1 1\nl cone c 0 0 0 0 0 1 1 .5\n").engine(), parser::SceneError);
   RenderOptions o;  // Russian roulette needs a weight to promote survivors to
