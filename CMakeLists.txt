@@ -35,6 +35,7 @@ get_filename_component(CAPICT_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUT
 set(CAPICT_SHARED_DIR "${CAPICT_SHARED_DIR}" CACHE PATH "The shared folder with specs, scenes and reference pictures")
 
 add_subdirectory(rad)
+add_subdirectory(bsdf)
 add_subdirectory(cal)
 add_subdirectory(parser)
 add_subdirectory(engine)

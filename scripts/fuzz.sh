@@ -11,7 +11,7 @@ if ! command -v clang++ >/dev/null 2>&1; then
 fi
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" -DCAPICT_FUZZ=ON -DCAPICT_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz spectral_picture_fuzz data_file_fuzz font_fuzz scene_parser_fuzz octree_fuzz mesh_file_fuzz wavefront_fuzz generator_args_fuzz cal_fuzz
+cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target picture_reader_fuzz spectral_picture_fuzz data_file_fuzz font_fuzz scene_parser_fuzz octree_fuzz mesh_file_fuzz wavefront_fuzz generator_args_fuzz cal_fuzz bsdf_fuzz
 corpus=build-fuzz/corpus/picture
 mkdir -p "$corpus"
 if [ -d ../shared/radiance-test/encodings ]; then
@@ -112,4 +112,14 @@ printf 'g(h, v) = h(v) + rand(v);\nsq(t) = t * t;\nx = g(sq, 1.5e-1) + floor(Dz)
 # Global file, NUL, file in context f, NUL, expression in context f.
 printf 'sq(x) : x*x; k = 1; h`P. = 2;\0k = 3; `v = sq(k) + k` + h`P.; $2 = $1 * noise3(Dx, Dy, 1);\0v + hf(1, 2) + fnoise3(1, 2, $3)' > "$corpus/contexts.cal"
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/cal/fuzz/cal_fuzz -max_total_time="$seconds" -max_len=4096 \
+  -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
+
+# The BSDF XML reader, seeded with our Klems files (the small quarter-basis
+# one whole, the others' first 16 KB) and a tiny file of our own.
+corpus=build-fuzz/corpus/bsdf
+mkdir -p "$corpus"
+cp -f bsdf/testdata/quarter_rows.xml "$corpus/"
+for f in bsdf/testdata/clear_glazing.xml bsdf/testdata/diffusing.xml; do head -c 16384 "$f" > "$corpus/$(basename "$f")"; done
+printf '<WindowElement><Optical><Layer><DataDefinition><IncidentDataStructure>Rows</IncidentDataStructure><AngleBasis><AngleBasisName>b</AngleBasisName><AngleBasisBlock><nPhis>1</nPhis><ThetaBounds><UpperTheta>40</UpperTheta></ThetaBounds></AngleBasisBlock><AngleBasisBlock><nPhis>2</nPhis><ThetaBounds><LowerTheta>40</LowerTheta><UpperTheta>90</UpperTheta></ThetaBounds></AngleBasisBlock></AngleBasis></DataDefinition><WavelengthData><Wavelength>Visible</Wavelength><WavelengthDataBlock><WavelengthDataDirection>Transmission Back</WavelengthDataDirection><ColumnAngleBasis>b</ColumnAngleBasis><RowAngleBasis>b</RowAngleBasis><ScatteringData>1,2,3 4 5 6 7 8 9</ScatteringData></WavelengthDataBlock></WavelengthData></Layer></Optical></WindowElement>' > "$corpus/tiny.xml"
+ASAN_OPTIONS=detect_leaks=1 build-fuzz/bsdf/fuzz/bsdf_fuzz -max_total_time="$seconds" -max_len=16384 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config clang clang-tidy
   libembree-dev libtbb-dev libopenexr-dev libeigen3-dev libcli11-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libpugixml-dev
   python3-numpy
 )
 
