@@ -21,7 +21,7 @@ find_package(TBB REQUIRED)
 
 add_library(engine ${ENGINE_SOURCES})
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(engine PUBLIC parser rad cal embree TBB::tbb)
+target_link_libraries(engine PUBLIC parser rad cal bsdf embree TBB::tbb)
 
 if(ENGINE_TESTS)
   add_executable(engine_test ${ENGINE_TESTS})

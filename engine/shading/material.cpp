@@ -2,9 +2,12 @@
 
 #include <array>
 #include <cmath>
+#include <map>
 #include <string>
 
+#include "bsdf/bsdf_file.h"
 #include "parser/error.h"
+#include "rad/error.h"
 
 namespace engine {
 namespace {
@@ -21,6 +24,7 @@ constexpr std::array kSupported{
     Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
     Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
     Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
+    Type::BSDF, Type::aBSDF,
 };
 
 // The colour in real arguments first .. first + 2.
@@ -78,6 +82,38 @@ FunctionMaterial decodeFunction(const parser::Scene& scene, const parser::Object
   return m;
 }
 
+// BSDF: 6+ thick BSDFfile ux uy uz funcfile [transform]; aBSDF: 5+ BSDFfile
+// ux uy uz funcfile [transform]; both 0, then 0, 3, 6 or 9 reals: front,
+// back and transmitted diffuse colours (m_bsdf()'s checks). Each file is
+// read once however many materials name it; its errors name the material.
+BsdfMaterial decodeBsdf(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions,
+                        std::map<std::string, std::shared_ptr<const bsdf::Bsdf>>& files) {
+  BsdfMaterial m;
+  m.aperture = o.type == Type::aBSDF;
+  const std::size_t first = m.aperture ? 0 : 1;  // the file's argument
+  if (o.strings.size() < first + 5 || o.reals.size() > 9 || o.reals.size() % 3 != 0) fail(scene, o, "bad # arguments");
+  const std::string context = functions.functionFile(o, first + 4);
+  m.transform = functions.transform(o, first + 4);
+  m.thickness_given = !m.aperture;
+  if (m.thickness_given) m.thickness = functions.expression(o, 0, context);
+  for (std::size_t i = 0; i < 3; ++i) m.up[i] = functions.expression(o, first + 1 + i, context);
+  if (o.reals.size() >= 3) m.front_diffuse = colorOf(o, 0);
+  if (o.reals.size() >= 6) m.back_diffuse = colorOf(o, 3);
+  if (o.reals.size() >= 9) m.transmitted_diffuse = colorOf(o, 6);
+  m.args = o.reals;
+  const std::string path = functions.findFile(o, first, "BSDF file");
+  auto& slot = files[path];
+  if (!slot) {
+    try {
+      slot = std::make_shared<const bsdf::Bsdf>(bsdf::readBsdfFile(path));
+    } catch (const rad::Error& e) {
+      fail(scene, o, e.what());
+    }
+  }
+  m.data = slot;
+  return m;
+}
+
 // BRTDfunc: 10+ rrefl grefl brefl rtrns gtrns btrns rbrtd gbrtd bbrtd funcfile
 // [transform], 0, 9+ front, back and transmitted diffuse colours, A10..
 BrtdfMaterial decodeBrtdf(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
@@ -103,7 +139,8 @@ BrtdfMaterial decodeBrtdf(const parser::Scene& scene, const parser::Object& o, F
   return m;
 }
 
-MaterialParams decode(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
+MaterialParams decode(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions,
+                      std::map<std::string, std::shared_ptr<const bsdf::Bsdf>>& bsdf_files) {
   switch (o.type) {
     case Type::plasfunc:
     case Type::metfunc:
@@ -114,6 +151,9 @@ MaterialParams decode(const parser::Scene& scene, const parser::Object& o, Funct
       return decodeFunction(scene, o, functions);
     case Type::BRTDfunc:
       return decodeBrtdf(scene, o, functions);
+    case Type::BSDF:
+    case Type::aBSDF:
+      return decodeBsdf(scene, o, functions, bsdf_files);
     case Type::plastic:
     case Type::metal:
     case Type::trans: {
@@ -187,10 +227,11 @@ MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& funct
   const auto& objects = scene.objects();
   MaterialTable table;
   table.slot_.assign(objects.size(), -1);
+  std::map<std::string, std::shared_ptr<const bsdf::Bsdf>> bsdf_files;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const parser::Object& o = objects[i];
     if (!parser::isMaterial(o.type)) continue;
-    MaterialParams params = decode(scene, o, functions);
+    MaterialParams params = decode(scene, o, functions, bsdf_files);
     if (std::holds_alternative<std::monostate>(params)) continue;
     table.slot_[i] = static_cast<std::int32_t>(table.params_.size());
     table.params_.push_back(std::move(params));
@@ -202,6 +243,7 @@ bool isTransparent(const MaterialParams& m) {
   if (std::holds_alternative<GlassMaterial>(m)) return true;
   if (const auto* n = std::get_if<NormalMaterial>(&m)) return n->has_transmission;
   if (const auto* b = std::get_if<BrtdfMaterial>(&m)) return b->transparent;
+  if (const auto* b = std::get_if<BsdfMaterial>(&m)) return b->aperture;  // Radiance's T_TRANSP
   return false;
 }
 

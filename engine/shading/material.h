@@ -4,10 +4,12 @@
 // scene-format.md §4 gives the argument lists and their meaning.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <variant>
 #include <vector>
 
+#include "bsdf/bsdf.h"
 #include "engine/ray.h"
 #include "engine/shading/pattern.h"
 #include "parser/scene.h"
@@ -98,8 +100,23 @@ struct BrtdfMaterial {
   FunctionTransform transform;
 };
 
+// BSDF and aBSDF (Radiance's m_bsdf.c): a BSDF from an XML file (bsdf/),
+// oriented by an up vector, plus optional diffuse colours added to its
+// Lambertian parts. BSDF's thickness (an expression, like the up vector's
+// components) makes it a proxy that lets view and shadow rays through.
+struct BsdfMaterial {
+  std::shared_ptr<const bsdf::Bsdf> data;  // shared by every material naming the same file
+  bool aperture = false;                   // aBSDF
+  bool thickness_given = false;            // BSDF (aBSDF has none)
+  cal::ExpressionId thickness{};
+  std::array<cal::ExpressionId, 3> up{};
+  rad::Color front_diffuse, back_diffuse, transmitted_diffuse;  // added to the file's
+  std::span<const double> args;
+  FunctionTransform transform;
+};
+
 using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
-                                    FunctionMaterial, BrtdfMaterial>;
+                                    FunctionMaterial, BrtdfMaterial, BsdfMaterial>;
 
 // The decoded material of every scene object: material objects (and aliases
 // standing for one) have theirs, every other object std::monostate. Only

@@ -316,6 +316,10 @@ const rad::DataSet* FunctionCompiler::dataFile(const parser::Object& o, std::siz
   return builder_->dataFile(o, o.strings[arg]);
 }
 
+std::string FunctionCompiler::findFile(const parser::Object& o, std::size_t arg, const char* what) {
+  return builder_->find(o, o.strings[arg], what);
+}
+
 bool Patterns::handles(Type t) {
   switch (t) {
     case Type::brightfunc: case Type::colorfunc: case Type::texfunc: case Type::mixfunc:

@@ -102,6 +102,9 @@ class FunctionCompiler {
   // The data file string argument `arg` names, read once however many use
   // it, kept as long as the Patterns.
   const rad::DataSet* dataFile(const parser::Object& o, std::size_t arg);
+  // Where the file string argument `arg` names is found (along the function
+  // path); an error naming the object, calling it `what`, when nowhere.
+  std::string findFile(const parser::Object& o, std::size_t arg, const char* what);
 
  private:
   friend class Patterns;

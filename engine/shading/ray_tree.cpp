@@ -158,6 +158,7 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, EmitterMaterial>) return shadeEmitter(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, FunctionMaterial>) return shadeFunction(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, BrtdfMaterial>) return shadeBrtdf(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, BsdfMaterial>) return shadeBsdf(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);

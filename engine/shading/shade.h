@@ -150,6 +150,17 @@ class RayEngine {
   Result shadeBrtdf(const BrtdfMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                     const Path& path, Sampler& sampler, const Split* split) const;
 
+  // BSDF and aBSDF (bsdf_material.cpp).
+ public:
+  struct BsdfHit;
+
+ private:
+  Result shadeBsdf(const BsdfMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                   const Path& path, Sampler& sampler, const Split* split) const;
+  void sampleDistribution(BsdfHit& h, bool transmission, bool hitfront, const Ray& ray, const SurfaceHit& hit,
+                          const Path& path, Sampler& sampler, const Split* split, Accum& acc,
+                          double& distance) const;
+
   // One specular child ray of component `id` at `hit` (glass's, BRTDfunc's,
   // plastic's pure reflection and transmission): notes the coefficient and,
   // when the split wants the component and spawn() lets the ray go, traces
