@@ -11,6 +11,7 @@
 // 10x10 cells, no fewer cells within 10% than rpict's own -ab 1 at its
 // defaults minus 5 points, and a relative RMSE at most 1.5x rpict's.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -60,6 +61,55 @@ TEST(BsdfAmbientConformance, WindowMatchesConverged) {
   EXPECT_NEAR(mean_ratio, 1.0, 0.03) << text;
   EXPECT_GE(within, kRpictWithin - 0.05) << text;
   EXPECT_LE(rmse, 1.5 * kRpictRmse) << text;
+}
+
+// A BSDF file that cannot be used stops tpict at scene load: exit 1, the
+// material named with its file and line, no picture.
+TEST(BsdfBadInput, RefusedAtSceneLoad) {
+  const fs::path dir = fs::temp_directory_path() / ("capict_bsdf_bad_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    FILE* f = std::fopen((dir / name).c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+  };
+  std::string xml;
+  {
+    FILE* f = std::fopen((folder() / "clear_glazing.xml").c_str(), "r");
+    ASSERT_NE(f, nullptr);
+    char buf[65536];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) xml.append(buf, n);
+    std::fclose(f);
+  }
+  // The full basis's data under the half basis's name: 145 x 145 values where 77 x 77 are wanted.
+  std::string half = xml;
+  for (std::size_t at; (at = half.find("LBNL/Klems Full")) != std::string::npos;) half.replace(at, 15, "LBNL/Klems Half");
+  write("half.xml", half);
+  write("notxml.xml", "void plastic p 0 0 5 1 1 1 0 0\n");
+  const std::string room = "void light l 0 0 3 10 10 10\nl sphere s 0 0 4 0 0 2 .1\n";
+  write("notxml.rad", room + "void BSDF pane 6 0 notxml.xml 0 0 1 . 0 0\npane polygon p 0 0 12 0 0 0 1 0 0 1 1 0 0 1 0\n");
+  write("half.rad", room + "\nvoid BSDF pane 6 0 half.xml 0 0 1 . 0 0\npane polygon p 0 0 12 0 0 0 1 0 0 1 1 0 0 1 0\n");
+  write("missing.rad", room + "void aBSDF pane 5 gone.xml 0 0 1 . 0 0\npane polygon p 0 0 12 0 0 0 1 0 0 1 1 0 0 1 0\n");
+  const auto run = [&](const std::string& scene, std::string& err) {
+    const std::string cmd = "cd '" + dir.string() + "' && env -u RAYPATH '" + TPICT_PATH + "' -vp .5 .5 1 -vd 0 0 -1 -vu 0 1 0 -x 8 -y 8 " +
+                            scene + " > out.hdr 2> err.txt";
+    const int status = std::system(cmd.c_str());
+    err = conformance::commandOutput("cat '" + (dir / "err.txt").string() + "'");
+    EXPECT_EQ(fs::file_size(dir / "out.hdr"), 0u) << scene << ": no partial picture";
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  std::string err;
+  EXPECT_NE(run("notxml.rad", err), 0);
+  EXPECT_NE(err.find("notxml.rad:3: BSDF 'pane'"), std::string::npos) << err;
+  EXPECT_NE(err.find("not a BSDF XML file"), std::string::npos) << err;
+  EXPECT_NE(run("half.rad", err), 0);
+  EXPECT_NE(err.find("half.rad:4: BSDF 'pane'"), std::string::npos) << err;
+  EXPECT_NE(err.find("more than the 5929 values its bases (77 x 77) need"), std::string::npos) << err;
+  EXPECT_NE(run("missing.rad", err), 0);
+  EXPECT_NE(err.find("missing.rad:3: aBSDF 'pane': cannot find BSDF file \"gone.xml\""), std::string::npos) << err;
+  fs::remove_all(dir);
 }
 
 }  // namespace

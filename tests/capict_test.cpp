@@ -178,6 +178,60 @@ floor polygon carpet 0 0 12 0 0 .01  4 0 .01  4 4 .01  0 4 .01
 // transmission. Every spacing 1 still gives tpict's picture, with the
 // ambient calculation too (uncached: capict fills an irradiance cache in
 // another order), and the breakable buffers hold their share.
+// A Klems file over the quarter basis (41 patches): on the matrix diagonal
+// (the through and mirror patches) `peak`, elsewhere `haze`, for both sides.
+std::string quarterKlems(double t_peak, double t_haze, double r_peak, double r_haze) {
+  std::string xml =
+      "<WindowElement><Optical><Layer><DataDefinition><IncidentDataStructure>Columns</IncidentDataStructure>"
+      "</DataDefinition><WavelengthData><Wavelength>Visible</Wavelength>\n";
+  for (const char* d : {"Transmission Front", "Transmission Back", "Reflection Front", "Reflection Back"}) {
+    const bool t = d[0] == 'T';
+    xml += std::string("<WavelengthDataBlock><WavelengthDataDirection>") + d +
+           "</WavelengthDataDirection><ColumnAngleBasis>LBNL/Klems Quarter</ColumnAngleBasis><RowAngleBasis>"
+           "LBNL/Klems Quarter</RowAngleBasis><ScatteringData>\n";
+    for (int o = 0; o < 41; ++o)
+      for (int i = 0; i < 41; ++i)
+        xml += std::to_string(o == i ? (t ? t_peak : r_peak) : (t ? t_haze : r_haze)) + (i == 40 ? "\n" : " ");
+    xml += "</ScatteringData></WavelengthDataBlock>\n";
+  }
+  return xml + "</WavelengthData></Layer></Optical></WindowElement>\n";
+}
+
+// BSDF and aBSDF (issue 16): their sampled reflection is indirect_glossy and
+// their ambient part indirect_diffuse, breakable; with every spacing 1
+// capict equals tpict.
+TEST_F(Capict, BsdfMaterialsEverySpacingOneEqualsTpict) {
+  write("pane.xml", quarterKlems(3.0, 0.01, 0.8, 0.0));
+  write("diffuser.xml", quarterKlems(0.6, 0.1, 0.05, 0.08));
+  write("bsdf.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void plastic red 0 0 5 .7 .1 .1 0 0
+void light panel 0 0 3 20 20 20
+void BSDF pane 6 0 pane.xml 0 0 1 . 0 3 .02 .02 .02
+void aBSDF apane 5 pane.xml 0 0 1 . 0 0
+void BSDF diffuser 6 0 diffuser.xml 0 0 1 . 0 9 .01 .01 .01 .02 .02 .02 .01 .01 .01
+void BSDF proxy 6 .05 diffuser.xml 0 0 1 . 0 0
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+red sphere ball 0 0 4 1.2 2.2 .4 .4
+pane polygon window 0 0 12 .3 3.2 .2  1.5 3.2 .2  1.5 3.2 1.8  .3 3.2 1.8
+apane polygon awindow 0 0 12 1.6 3.2 .2  2.4 3.2 .2  2.4 3.2 1.8  1.6 3.2 1.8
+diffuser polygon panel2 0 0 12 2.5 3.2 .2  3.7 3.2 .2  3.7 3.2 1.8  2.5 3.2 1.8
+proxy polygon veil 0 0 12 .5 1.2 .1  1.5 1.2 .1  1.5 1.2 1.2  .5 1.2 1.2
+)");
+  for (const std::string& ambient :
+       {std::string("-ab 0 -av .05 .05 .05 -st .05"), std::string("-ab 1 -aa 0 -ad 32 -as 0 -st .05 -ss 2")}) {
+    const rad::Picture t = render("tpict", ambient, "bsdf.rad");
+    const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1 -oe bsdf.exr", "bsdf.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
+    for (const char* buffer : {"indirect_diffuse", "indirect_glossy"}) {
+      double sum = 0;
+      for (const auto& p : rad::readExrFile((dir_ / "bsdf.exr").string(), buffer).pixels) sum += p[1];
+      EXPECT_GT(sum, 0.0) << buffer << " " << ambient;
+    }
+  }
+}
+
 TEST_F(Capict, FunctionMaterialsEverySpacingOneEqualsTpict) {
   write("fm.cal", R"(lobe(x, y, z) = A5 * max(0, x*(Dx + 2*RdotP*NxP) + y*(Dy + 2*RdotP*NyP) + z*(Dz + 2*RdotP*NzP)) ^ A6;
 through(x, y, z, w) = if(x*NxP + y*NyP + z*NzP, lobe(x, y, z), A7 * max(0, x*Dx + y*Dy + z*Dz) ^ 8);

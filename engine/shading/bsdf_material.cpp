@@ -361,28 +361,28 @@ void RayEngine::sampleDistribution(BsdfHit& h, bool xmit, bool hitfront, const R
                                                                              : (sd.rb ? &*sd.rb : nullptr);
   if (!dfp) return;
   double b = 0;
+  rad::Color thru_coef = h.cthru;
+  Path thru_child;
   if (hasthru) {  // aBSDF's view ray straight through
     noteCoefficient(split, id, h.cthru);
-    rad::Color coef = h.cthru;
-    Path child;
-    if (spawn(path, hit.t, RayKind::trans, &coef, child, s)) {
-      if (computes(split, id)) {
-        routeNoise(split, id, child);
-        const Result r = traceRay(continuation(ray, hit, ray.dir_world), child, s, nullptr);
-        acc.add(id, mul(r.color, coef));
-        distance = hit.t + r.distance;
-      }
+    if (spawn(path, hit.t, RayKind::trans, &thru_coef, thru_child, s))
       b = rad::brightness(h.cthru);
-    } else {
+    else
       hasthru = false;
-    }
   }
-  if (dfp->maxHemispherical() - b <= kTiny) {
+  // Drawn before the through ray is traced, so that what goes to the
+  // ambient does not depend on whether that ray is (capict's passes).
+  const Dir vjit = jitter(h, h.sr_vpsa[1], s);
+  if (hasthru && computes(split, id)) {
+    routeNoise(split, id, thru_child);
+    const Result r = traceRay(continuation(ray, hit, ray.dir_world), thru_child, s, nullptr);
+    acc.add(id, mul(r.color, thru_coef));
+    distance = hit.t + r.distance;
+  }
+  if (dfp->maxHemispherical() - b <= kTiny)
     b = 0;
-  } else {
-    const Dir vjit = jitter(h, h.sr_vpsa[1], s);
+  else
     b = std::max(0.0, sd.specularHemispherical(vjit, xmit) - b);
-  }
   if (b <= options_.specular_threshold + kTiny) {
     if (b > kTiny) unsampled = xmit ? scaled(h.pcol, b) : grey(b);  // no pattern on reflection
     return;

@@ -22,7 +22,11 @@ namespace engine {
 // part (their brdf is evaluated towards light sources only, in `direct`; no
 // specular rays), and BRTDfunc, the coated glazing of Radiance's glaze, as
 // glass: what it lets through is glass_transmission and its reflection
-// glass_reflection.
+// glass_reflection. BSDF and aBSDF (Klems data) split as windows: their part
+// towards light sources is direct, their Lambertian and unsampled parts
+// indirect_diffuse, their sampled reflection indirect_glossy, and what is
+// seen through them (sampled transmission, aBSDF's through component)
+// glass_transmission.
 enum class ComponentId : std::uint8_t {
   direct,              // light sources (virtual ones included) and emission; function materials' brdf
   mirror,              // mirror reflection

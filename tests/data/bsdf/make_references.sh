@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Renders the reference pictures of tests/bsdf_conformance_test.cpp with real
-# Radiance (rpict, oconv on PATH; RAYPATH holding this folder) and prints
+# Radiance (rpict, oconv on PATH; RAYPATH holding this folder and Radiance's
+# library, for rayinit.cal) and prints
 # rpict's agreement with itself under other random numbers (-u+, three runs:
 # the test's pass mark comes from the lowest), then the converged picture of
 # the ambient test (-ab 1 at high -ad/-as, no irradiance cache) and rpict's
 # own -ab 1 at its defaults against it.
-# Usage: RAYPATH=. ./make_references.sh [capict build dir]
+# Usage: RAYPATH=.:/path/to/radiance/lib ./make_references.sh [capict build dir]
 set -euo pipefail
 cd "$(dirname "$0")"
 build=${1:-../../../build}
