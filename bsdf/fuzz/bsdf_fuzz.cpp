@@ -12,13 +12,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     const bsdf::Bsdf b = bsdf::readBsdf(text, "fuzz.xml");
-    static const bsdf::Dir kDirs[] = {{0, 0, 1}, {0.6, 0, 0.8}, {0, -0.6, -0.8}, {0.99, 0.1, 0.01}, {0, 0, -1}};
-    for (const auto& a : kDirs)
-      for (const auto& c : kDirs) {
+    const bsdf::Dir directions[] = {{0, 0, 1}, {0.6, 0, 0.8}, {0, -0.6, -0.8}, {0.99, 0.1, 0.01}, {0, 0, -1}};
+    for (const auto& a : directions)
+      for (const auto& c : directions) {
         (void)b.evaluate(a, c);
         (void)b.minSolidAngle(a, c);
       }
-    for (const auto& a : kDirs) {
+    for (const auto& a : directions) {
       double lo = 0, hi = 0;
       b.solidAngleRange(a, lo, hi);
       for (const bool t : {false, true}) {
