@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <strings.h>
+#include <string>
 #include <vector>
 
 #include "rad/byte_io.h"
@@ -99,6 +100,12 @@ std::vector<float> scatteringData(const Reader& r, const pugi::xml_node& block, 
   const pugi::xml_node node = block.child("ScatteringData");
   const char* p = node.text().get();
   const auto total = static_cast<std::size_t>(ninc) * static_cast<std::size_t>(nout);
+  // Each value takes at least two characters: refuse before allocating
+  // what a short text cannot fill (a file-defined basis may be huge).
+  if (total > std::char_traits<char>::length(p) / 2 + 1)
+    r.fail("ScatteringData is too short for its bases (" + std::to_string(ninc) + " x " + std::to_string(nout) +
+               " values)",
+           node ? node : block);
   std::vector<float> values(total, 0.f);
   std::size_t n = 0;
   const auto skip = [&] {

@@ -185,6 +185,7 @@ TEST(BsdfFile, BadInputIsRefusedWithTheReason) {
   expectRefused(quarterFile("Reflection Back", 0.1, 145 * 145), "more than the 1681 values");
   expectRefused(quarterFile("Reflection Back", 0.1, 41 * 41, "LBNL/Klems Eighth"), "undefined ColumnAngleBasis");
   expectRefused(quarterFile("Sideways", 0.1, 41 * 41), "unknown WavelengthDataDirection");
+  expectRefused(quarterFile("Reflection Back", 0.1, 3), "too short for its bases (41 x 41 values)");
   std::string tree = quarterFile("Reflection Back", 0.1, 41 * 41);
   tree.replace(tree.find("Columns"), 7, "TensorTree3");
   expectRefused(tree, "tensor tree");
