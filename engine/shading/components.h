@@ -31,6 +31,9 @@ namespace engine {
 // indirect_diffuse, their sampled reflection indirect_glossy, and what is
 // seen through them (sampled transmission, aBSDF's through component)
 // glass_transmission.
+// antimatter adds none: it only changes what a ray goes on to see (the
+// surfaces behind a hole it cuts split as their own materials do, a cut face
+// as its first modifier's material does).
 enum class ComponentId : std::uint8_t {
   direct,              // light sources (virtual ones included) and emission; function materials' brdf
   mirror,              // mirror reflection

@@ -26,6 +26,7 @@ constexpr std::array kSupported{
     Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
     Type::BSDF, Type::aBSDF,
     Type::dielectric, Type::interface,
+    Type::antimatter,
 };
 
 // The colour in real arguments first .. first + 2.
@@ -261,7 +262,8 @@ MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& funct
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const parser::Object& o = objects[i];
     if (!parser::isMaterial(o.type)) continue;
-    MaterialParams params = decode(scene, o, functions, bsdf_files);
+    MaterialParams params = o.type == Type::antimatter ? MaterialParams{decodeAntimatter(scene, i, table.clip_slot_)}
+                                                       : decode(scene, o, functions, bsdf_files);
     if (std::holds_alternative<std::monostate>(params)) continue;
     table.slot_[i] = static_cast<std::int32_t>(table.params_.size());
     table.params_.push_back(std::move(params));

@@ -99,7 +99,8 @@ ComponentSample RayEngine::shadeComponents(const PrimaryHit& first, ComponentMas
   ComponentSample out;
   const Split s{&out.radiance, &out.coefficient, mask & kAllComponents, nullptr, nullptr, &out.variance};
   Sampler sampler = first.sampler;
-  const Path path = primaryPath(first.travelled);
+  Path path = primaryPath(first.travelled);
+  path.clip = first.clip;
   Result r = shadeHit(first.ray, first.hit, path, sampler, &s);
   participate(r, path, first.hit.t, &s);  // as traceRay() would (an interface seen from its outside's medium)
   out.coefficient[static_cast<std::size_t>(ComponentId::direct)] = {1.f, 1.f, 1.f};
@@ -137,9 +138,21 @@ void RayEngine::participate(Result& r, const Path& path, double distance, const 
     for (auto& c : *split->coefficient) c = mul(c, attenuation);
 }
 
-RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& path, Sampler& sampler,
+RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& arriving, Sampler& sampler,
                                       const Split* split) const {
   const std::int32_t modifier = shadingModifier(hit);
+  // A surface of a modifier some antimatter cuts: its transmitted children
+  // count the crossing, and a ray that ignores it passes straight through
+  // (raycont()).
+  const Path* noted = &arriving;
+  Path counted;
+  if (const int slot = materials_.clipSlot(modifier); slot >= 0) {
+    counted = arriving;
+    counted.clip.noteHit(slot, hit.rod(ray) > 0);
+    noted = &counted;
+    if (counted.clip.ignores(slot)) return passThrough(ray, hit, counted, sampler, split);
+  }
+  const Path& path = *noted;
   if (modifier == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
   const std::int32_t material = patterns_.entry(modifier).material;
   if (material == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
@@ -149,7 +162,7 @@ RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, con
   if (options_.irradiance && !(path.ancestry & ~(bit(RayKind::primary) | bit(RayKind::trans)))) {
     const MaterialParams& params = materials_[static_cast<std::size_t>(material)];
     if (isTransparent(params)) return passThrough(ray, hit, path, sampler, split);
-    if (!std::holds_alternative<EmitterMaterial>(params)) {
+    if (!std::holds_alternative<EmitterMaterial>(params) && !std::holds_alternative<AntimatterMaterial>(params)) {
       static constexpr auto kPiF = static_cast<float>(kPi);
       static constexpr NormalMaterial kLambertian{{kPiF, kPiF, kPiF}, 0, 0, 0, 0, false, false};
       return shadeNormal(kLambertian, Texturing{nullptr, PatternState{{1.f, 1.f, 1.f}, hit.perturbation}}, ray, hit,
@@ -186,6 +199,7 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, BrtdfMaterial>) return shadeBrtdf(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, DielectricMaterial>)
           return shadeDielectric(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, AntimatterMaterial>) return shadeAntimatter(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, BsdfMaterial>) return shadeBsdf(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
@@ -261,6 +275,7 @@ RayEngine::Result RayEngine::passThrough(const Ray& ray, const SurfaceHit& hit, 
   Path child = path;
   child.kind = RayKind::trans;
   child.ancestry |= bit(RayKind::trans);
+  child.clip = path.clip.child(true);
   child.eye_distance += hit.t;
   Result r = traceRay(continuation(ray, hit, ray.dir_world), child, sampler, split);
   r.distance = std::min(kHuge, hit.t + r.distance);
@@ -343,6 +358,7 @@ bool RayEngine::spawn(const Path& parent, double parent_t, RayKind kind, rad::Co
   if (const double optical = std::min({parent.extinction[0], parent.extinction[1], parent.extinction[2]}) * parent_t;
       optical > 0.1)
     child.weight = optical > 92.0 ? 0.0 : child.weight * std::exp(-optical);
+  child.clip = parent.clip.child(!(bit(kind) & kReflectedBits));
   if (bit(kind) & kReflectedBits) {
     ++child.level;
     child.aimed_source = -1;
