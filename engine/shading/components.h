@@ -30,6 +30,11 @@ namespace engine {
 // first hit is part of `direct`, non-breakable: the light it scatters in
 // has no material coefficient at the hit to factor out; its extinction
 // multiplies every component and every coefficient.
+// BSDF and aBSDF (Klems data) split as windows: their part
+// towards light sources is direct, their Lambertian and unsampled parts
+// indirect_diffuse, their sampled reflection indirect_glossy, and what is
+// seen through them (sampled transmission, aBSDF's through component)
+// glass_transmission.
 // antimatter adds none: it only changes what a ray goes on to see (the
 // surfaces behind a hole it cuts split as their own materials do, a cut face
 // as its first modifier's material does).

@@ -4,10 +4,12 @@
 // scene-format.md §4 gives the argument lists and their meaning.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <variant>
 #include <vector>
 
+#include "bsdf/bsdf.h"
 #include "engine/ray.h"
 #include "engine/shading/clip_set.h"
 #include "engine/shading/pattern.h"
@@ -128,6 +130,21 @@ struct MistMaterial {
   std::int32_t sources = -1;  // index of its list in RayEngine's table
 };
 
+// BSDF and aBSDF (Radiance's m_bsdf.c): a BSDF from an XML file (bsdf/),
+// oriented by an up vector, plus optional diffuse colours added to its
+// Lambertian parts. BSDF's thickness (an expression, like the up vector's
+// components) makes it a proxy that lets view and shadow rays through.
+struct BsdfMaterial {
+  std::shared_ptr<const bsdf::Bsdf> data;  // shared by every material naming the same file
+  bool aperture = false;                   // aBSDF
+  bool thickness_given = false;            // BSDF (aBSDF has none)
+  cal::ExpressionId thickness{};
+  std::array<cal::ExpressionId, 3> up{};
+  rad::Color front_diffuse, back_diffuse, transmitted_diffuse;  // added to the file's
+  std::span<const double> args;
+  FunctionTransform transform;
+};
+
 // antimatter (Radiance's m_clip): the modifiers it cuts, as clip_set.h's
 // slots, and the material it shows from inside what it cuts (its first
 // string when that is not "void"). clip_set.h gives the rules.
@@ -147,7 +164,7 @@ struct PrismMaterial {
 
 using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
                                     FunctionMaterial, BrtdfMaterial, DielectricMaterial, MistMaterial,
-                                    AntimatterMaterial, PrismMaterial>;
+                                    AntimatterMaterial, PrismMaterial, BsdfMaterial>;
 
 // The decoded material of every scene object: material objects (and aliases
 // standing for one) have theirs, every other object std::monostate. Only

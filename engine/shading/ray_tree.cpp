@@ -245,6 +245,7 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
           return shadeDielectric(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, AntimatterMaterial>) return shadeAntimatter(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, PrismMaterial>) return shadePrism(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, BsdfMaterial>) return shadeBsdf(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);
