@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/geometry/instance_geometry.h"
+#include "engine/medium.h"
 #include "engine/ray.h"
 #include "engine/render_options.h"
 #include "engine/sampler.h"
@@ -55,6 +56,13 @@ struct PrimaryHit {
   // same value whether it is computed alone or with all the others.
   Sampler sampler;
   double travelled = 0;  // distance from the eye to ray.origin_world (0 unless passed through)
+  // The medium the primary ray arrives in (its scattering sources copied
+  // here), and what the medium between the eye and the hit does to the
+  // light from it (medium.h).
+  Medium medium;
+  ScatterSources scatter;
+  PrimaryMedium segments;
+  double weight = 1;  // the arriving ray's weight (less than 1 when a mist's medium lowered it)
   ClipState clip;        // what antimatter crossed on the way left the ray (clip_set.h)
 };
 

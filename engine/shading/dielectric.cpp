@@ -57,21 +57,36 @@ RayEngine::Result RayEngine::shadeDielectric(const DielectricMaterial& m, const 
 
   // The media: the one this ray travelled in (`incoming`) and the one the
   // refracted ray goes into. A dielectric's outside is whatever medium the
-  // ray came with; leaving it, the refracted ray is in the scene's own
-  // medium (Radiance's -me, not supported: clear).
+  // ray came with; leaving it, the refracted ray is in the scene's global
+  // medium (-me -ma -mg). A dielectric's own media absorb and do not
+  // scatter (albedo 0), and keep the ray's scattering sources, as in
+  // Radiance.
+  const auto clear = [&](const rad::Color& transmission) {
+    Medium c = path.medium;
+    c.extinction = extinctionOf(transmission, pattern.color);
+    c.albedo = {0.f, 0.f, 0.f};
+    c.eccentricity = 0;
+    return c;
+  };
   Path incoming = path;
-  rad::Color refracted_medium;
+  bool incoming_set = false;  // the ray came through one of this surface's media
+  Medium refracted_medium = globalMedium();
+  refracted_medium.sources = path.medium.sources;
   double ratio = m.index;  // the incident side's index over the far side's
   if (cos1 < 0) {
     side = -side;
     cos1 = -cos1;
     normal = -normal;
-    incoming.extinction = extinctionOf(m.inside, pattern.color);
-    if (m.interface) refracted_medium = extinctionOf(m.outside, pattern.color);
+    incoming.medium = clear(m.inside);
+    incoming_set = true;
+    if (m.interface) refracted_medium = clear(m.outside);
   } else {
     ratio = 1.0 / ratio;
-    refracted_medium = extinctionOf(m.inside, pattern.color);
-    if (m.interface) incoming.extinction = extinctionOf(m.outside, pattern.color);
+    refracted_medium = clear(m.inside);
+    if (m.interface) {
+      incoming.medium = clear(m.outside);
+      incoming_set = true;
+    }
   }
 
   Accum acc{{}, split};
@@ -117,8 +132,10 @@ RayEngine::Result RayEngine::shadeDielectric(const DielectricMaterial& m, const 
   }
   out.color = acc.total;
   out.distance = std::min(kHuge, transmitted_distance);
-  out.extinction = incoming.extinction;
-  out.sets_extinction = true;
+  if (incoming_set) {
+    out.extinction = incoming.medium.extinction;
+    out.sets_extinction = true;
+  }
   return out;
 }
 

@@ -2,9 +2,13 @@
 
 #include <array>
 #include <cmath>
+#include <map>
 #include <string>
 
+#include "engine/medium.h"
+#include "bsdf/bsdf_file.h"
 #include "parser/error.h"
+#include "rad/error.h"
 
 namespace engine {
 namespace {
@@ -22,7 +26,8 @@ constexpr std::array kSupported{
     Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
     Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
     Type::plastic2, Type::metal2, Type::trans2, Type::ashik2,
-    Type::dielectric, Type::interface,
+    Type::BSDF, Type::aBSDF,
+    Type::dielectric, Type::interface, Type::mist,
     Type::antimatter, Type::prism1, Type::prism2,
 };
 
@@ -81,6 +86,38 @@ FunctionMaterial decodeFunction(const parser::Scene& scene, const parser::Object
   return m;
 }
 
+// BSDF: 6+ thick BSDFfile ux uy uz funcfile [transform]; aBSDF: 5+ BSDFfile
+// ux uy uz funcfile [transform]; both 0, then 0, 3, 6 or 9 reals: front,
+// back and transmitted diffuse colours (m_bsdf()'s checks). Each file is
+// read once however many materials name it; its errors name the material.
+BsdfMaterial decodeBsdf(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions,
+                        std::map<std::string, std::shared_ptr<const bsdf::Bsdf>>& files) {
+  BsdfMaterial m;
+  m.aperture = o.type == Type::aBSDF;
+  const std::size_t first = m.aperture ? 0 : 1;  // the file's argument
+  if (o.strings.size() < first + 5 || o.reals.size() > 9 || o.reals.size() % 3 != 0) fail(scene, o, "bad # arguments");
+  const std::string context = functions.functionFile(o, first + 4);
+  m.transform = functions.transform(o, first + 4);
+  m.thickness_given = !m.aperture;
+  if (m.thickness_given) m.thickness = functions.expression(o, 0, context);
+  for (std::size_t i = 0; i < 3; ++i) m.up[i] = functions.expression(o, first + 1 + i, context);
+  if (o.reals.size() >= 3) m.front_diffuse = colorOf(o, 0);
+  if (o.reals.size() >= 6) m.back_diffuse = colorOf(o, 3);
+  if (o.reals.size() >= 9) m.transmitted_diffuse = colorOf(o, 6);
+  m.args = o.reals;
+  const std::string path = functions.findFile(o, first, "BSDF file");
+  auto& slot = files[path];
+  if (!slot) {
+    try {
+      slot = std::make_shared<const bsdf::Bsdf>(bsdf::readBsdfFile(path));
+    } catch (const rad::Error& e) {
+      fail(scene, o, e.what());
+    }
+  }
+  m.data = slot;
+  return m;
+}
+
 // BRTDfunc: 10+ rrefl grefl brefl rtrns gtrns btrns rbrtd gbrtd bbrtd funcfile
 // [transform], 0, 9+ front, back and transmitted diffuse colours, A10..
 BrtdfMaterial decodeBrtdf(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
@@ -103,6 +140,37 @@ BrtdfMaterial decodeBrtdf(const parser::Scene& scene, const parser::Object& o, F
     if (!m.zero[i] && m.same[i] < 0) m.directional[i] = functions.function(o, 6 + i, context, 4);
   }
   m.directional_given = !o.strings[6].empty() && o.strings[6].front() != '0';
+  return m;
+}
+
+// mist: N source names, 0, 0 or 3 ext_r ext_g ext_b [albedo_r albedo_g
+// albedo_b [g]] (m_mist.c). Radiance takes any numbers; values that make no
+// physical sense (they would brighten or blacken pictures by accident) are
+// refused here, naming the object.
+MistMaterial decodeMist(const parser::Scene& scene, const parser::Object& o) {
+  const std::size_t n = o.reals.size();
+  if (n != 0 && n != 3 && n != 6 && n != 7) fail(scene, o, "bad number of arguments (0, 3, 6 or 7 reals)");
+  if (o.strings.size() > static_cast<std::size_t>(kMaxScatterSources))
+    fail(scene, o, "too many light sources (at most " + std::to_string(kMaxScatterSources) + ")");
+  MistMaterial m;
+  m.source_names = o.strings;
+  if (n >= 3) {
+    m.has_extinction = true;
+    m.extinction = colorOf(o);
+    for (int i = 0; i < 3; ++i)
+      if (!(o.reals[static_cast<std::size_t>(i)] >= 0)) fail(scene, o, "negative extinction coefficient");
+  }
+  if (n >= 6) {
+    m.has_albedo = true;
+    m.albedo = colorOf(o, 3);
+    for (std::size_t i = 3; i < 6; ++i)
+      if (!(o.reals[i] >= 0 && o.reals[i] <= 1)) fail(scene, o, "scattering albedo outside 0..1");
+  }
+  if (n == 7) {
+    m.has_eccentricity = true;
+    m.eccentricity = o.reals[6];
+    if (!(m.eccentricity > -1 && m.eccentricity <= 1)) fail(scene, o, "scattering eccentricity outside (-1, 1]");
+  }
   return m;
 }
 
@@ -147,8 +215,11 @@ PrismMaterial decodePrism(const parser::Scene& scene, const parser::Object& o, F
   return m;
 }
 
-MaterialParams decode(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions) {
+MaterialParams decode(const parser::Scene& scene, const parser::Object& o, FunctionCompiler& functions,
+                      std::map<std::string, std::shared_ptr<const bsdf::Bsdf>>& bsdf_files) {
   switch (o.type) {
+    case Type::mist:
+      return decodeMist(scene, o);
     case Type::prism1:
     case Type::prism2:
       return decodePrism(scene, o, functions);
@@ -167,6 +238,9 @@ MaterialParams decode(const parser::Scene& scene, const parser::Object& o, Funct
       return decodeAniso(scene, o, functions);
     case Type::ashik2:
       return decodeAshik(scene, o, functions);
+    case Type::BSDF:
+    case Type::aBSDF:
+      return decodeBsdf(scene, o, functions, bsdf_files);
     case Type::plastic:
     case Type::metal:
     case Type::trans: {
@@ -242,13 +316,16 @@ MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& funct
   if (auto message = scene.firstUnsupported(kSupported)) throw parser::SceneError(*message);
   const auto& objects = scene.objects();
   MaterialTable table;
+  std::int32_t mist_count = 0;
   table.slot_.assign(objects.size(), -1);
+  std::map<std::string, std::shared_ptr<const bsdf::Bsdf>> bsdf_files;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const parser::Object& o = objects[i];
     if (!parser::isMaterial(o.type)) continue;
     MaterialParams params = o.type == Type::antimatter ? MaterialParams{decodeAntimatter(scene, i, table.clip_slot_)}
-                                                       : decode(scene, o, functions);
+                                                       : decode(scene, o, functions, bsdf_files);
     if (std::holds_alternative<std::monostate>(params)) continue;
+    if (auto* mist = std::get_if<MistMaterial>(&params)) mist->sources = mist_count++;
     table.slot_[i] = static_cast<std::int32_t>(table.params_.size());
     table.params_.push_back(std::move(params));
   }
@@ -256,10 +333,13 @@ MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& funct
 }
 
 bool isTransparent(const MaterialParams& m) {
-  if (std::holds_alternative<GlassMaterial>(m) || std::holds_alternative<DielectricMaterial>(m)) return true;
+  if (std::holds_alternative<GlassMaterial>(m) || std::holds_alternative<DielectricMaterial>(m) ||
+      std::holds_alternative<MistMaterial>(m))
+    return true;
   if (const auto* n = std::get_if<NormalMaterial>(&m)) return n->has_transmission;
   if (const auto* b = std::get_if<BrtdfMaterial>(&m)) return b->transparent;
   if (const auto* a = std::get_if<AnisoMaterial>(&m)) return a->kind == AnisoMaterial::Kind::trans;
+  if (const auto* b = std::get_if<BsdfMaterial>(&m)) return b->aperture;  // Radiance's T_TRANSP
   return false;
 }
 

@@ -20,11 +20,26 @@ namespace {
 // The path of a primary ray arriving at a recorded first hit: the trans
 // ancestry bit of pass-through surfaces is not recorded since nothing tests
 // it (only shadow, ambient and specular bits change how surfaces shade).
-Path primaryPath(double travelled) {
+Path primaryPath(double travelled, const Medium& medium) {
   Path p;
   p.ancestry = bit(RayKind::primary);
   p.eye_distance = travelled;
+  p.medium = medium;
   return p;
+}
+
+// srcmatch(): whether source `s` is the one `id` names: an emitting
+// surface's name, or for a relayed source the relaying surfaces' names,
+// each followed by '>', then the source's.
+bool sourceMatches(const parser::Scene& scene, const LightSources& lights, std::int32_t s, std::string_view id) {
+  for (std::size_t cut; (cut = id.find('>')) != std::string_view::npos; id.remove_prefix(cut + 1)) {
+    const LightSource& relay = lights.sources[static_cast<std::size_t>(s)];
+    if (!(relay.flags & kSrcVirtual) || scene.objects()[static_cast<std::size_t>(relay.object)].name != id.substr(0, cut))
+      return false;
+    s = relay.parent;
+  }
+  const LightSource& source = lights.sources[static_cast<std::size_t>(s)];
+  return !(source.flags & kSrcVirtual) && scene.objects()[static_cast<std::size_t>(source.object)].name == id;
 }
 
 }  // namespace
@@ -40,6 +55,25 @@ RayEngine::RayEngine(const parser::Scene& scene, const RenderOptions& options, I
       patterns_(scene, options.function_path,
                 [&](FunctionCompiler& functions) { materials_ = buildMaterials(scene, functions); }) {
   lights_ = buildLightSources(scene, materials_, options_, &patterns_);
+  scatter_options_ = options_;
+  scatter_options_.source_subdivision = 0;  // one sample of the whole source
+  // Each mist's sources by name, the last source of a name (as Radiance looks
+  // them up); unknown and repeated names are left out, as Radiance does
+  // after its warning.
+  for (std::size_t i = 0; i < scene.objects().size(); ++i) {
+    const auto* mist = std::get_if<MistMaterial>(&materials_[i]);
+    if (!mist) continue;
+    if (mist_sources_.size() <= static_cast<std::size_t>(mist->sources))
+      mist_sources_.resize(static_cast<std::size_t>(mist->sources) + 1);
+    ScatterSources& list = mist_sources_[static_cast<std::size_t>(mist->sources)];
+    for (const std::string_view name : mist->source_names) {
+      for (auto s = static_cast<std::int32_t>(lights_.sources.size()); s-- > 0;) {
+        if (!sourceMatches(scene, lights_, s, name)) continue;
+        if (!list.contains(s)) list.index[static_cast<std::size_t>(list.count++)] = s;
+        break;
+      }
+    }
+  }
   if (options_.max_reflections <= 0 && options_.min_weight <= 0)
     throw parser::SceneError("zero ray weight in Russian roulette (-lr <= 0 needs -lw > 0)");
   if (options_.ambient_bounces > 0 && options_.ambient_divisions > 0) {
@@ -66,10 +100,14 @@ TraceResult RayEngine::trace(const Ray& ray, const RayState& state, Sampler& sam
   path.ancestry = bit(state.kind) | (state.diffuse_ancestry ? bit(RayKind::rambient) : 0);
   path.weight = state.weight;
   path.level = state.reflection_level;
+  path.medium = globalMedium();
   if (state.kind == RayKind::primary) {  // as tpict and capict compute it
     Components split;
-    const Split s{&split};
+    PrimaryMedium medium;
+    Split s{&split};
+    s.medium = &medium;
     const Result r = traceRay(ray, path, sampler, &s);
+    applyPrimaryMedium(medium, split, nullptr, true);
     return {split.total(), r.distance};
   }
   const Result r = traceRay(ray, path, sampler, nullptr);
@@ -78,19 +116,23 @@ TraceResult RayEngine::trace(const Ray& ray, const RayState& state, Sampler& sam
 
 Components RayEngine::traceComponents(const Ray& ray, Sampler& sampler, double* distance) const {
   Components split;
-  const Split s{&split};
-  const Result r = traceRay(ray, primaryPath(0.0), sampler, &s);
+  PrimaryMedium medium;
+  Split s{&split};
+  s.medium = &medium;
+  const Result r = traceRay(ray, primaryPath(0.0, globalMedium()), sampler, &s);
+  applyPrimaryMedium(medium, split, nullptr, true);
   if (distance) *distance = r.distance;
   return split;
 }
 
 std::optional<PrimaryHit> RayEngine::tracePrimary(const Ray& ray, const Sampler& sampler) const {
-  PrimaryHit first{ray, SurfaceHit{}, sampler};
+  PrimaryHit first{ray, SurfaceHit{}, sampler, 0.0, Medium{}, ScatterSources{}, PrimaryMedium{}, 1.0, {}};
   bool captured = false;
   Components unused;
-  const Split s{&unused, nullptr, 0, &first, &captured};
+  Split s{&unused, nullptr, 0, &first, &captured};
+  s.medium = &first.segments;
   Sampler scratch = sampler;  // pass-throughs draw nothing; kept apart anyway
-  traceRay(ray, primaryPath(0.0), scratch, &s);
+  traceRay(ray, primaryPath(0.0, globalMedium()), scratch, &s);
   if (!captured) return std::nullopt;
   return first;
 }
@@ -99,43 +141,44 @@ ComponentSample RayEngine::shadeComponents(const PrimaryHit& first, ComponentMas
   ComponentSample out;
   const Split s{&out.radiance, &out.coefficient, mask & kAllComponents, nullptr, nullptr, &out.variance};
   Sampler sampler = first.sampler;
-  Path path = primaryPath(first.travelled);
+  Path path = primaryPath(first.travelled, first.medium);
+  path.medium.sources = first.scatter.count > 0 ? &first.scatter : nullptr;
+  path.weight = first.weight;
   path.clip = first.clip;
   Result r = shadeHit(first.ray, first.hit, path, sampler, &s);
-  participate(r, path, first.hit.t, &s);  // as traceRay() would (an interface seen from its outside's medium)
+  // The first hit's own segment, in place, as traceRay() does it (with the
+  // medium its shader may have said it came through), then the segments
+  // before it that tracePrimary() recorded.
+  PrimaryMedium own;
+  Split in_place = s;
+  in_place.medium = &own;
+  Sampler at_start = first.sampler;
+  participate(r, first.ray, first.hit.t, path, at_start, &in_place);
+  applyPrimaryMedium(first.segments, out.radiance, &out.coefficient, s.wants(ComponentId::direct));
   out.coefficient[static_cast<std::size_t>(ComponentId::direct)] = {1.f, 1.f, 1.f};
   return out;
 }
 
 RayEngine::Result RayEngine::traceRay(const Ray& ray, const Path& path, Sampler& sampler, const Split* split) const {
   ray_count_.add();
+  // The segment's extinction and in-scattering once what lies behind it is
+  // known (rayparticipate()); a primary segment draws from its stream as it
+  // was here.
+  Sampler at_start = split && split->medium ? sampler : Sampler(0, 0);
+  // The weight a first hit is reached with (a mist lowers it), as the ray
+  // arrives at it: a mixture's sides shade with shares of it.
+  if (split && split->capture) split->capture->weight = path.weight;
+  Result r;
+  double length = kHuge;
   if (const auto hit = intersect_(ray)) {
-    Result r = shadeHit(ray, *hit, path, sampler, split);
-    participate(r, path, hit->t, split);
-    return r;
-  }
-  if (std::isfinite(ray.tmax)) return {};  // stopped by the aft clipping plane (-va): black, not the sky
-  Result r = escape(ray, path, sampler, split);
-  participate(r, path, kHuge, split);  // an absorbing medium leaves nothing of a distant source
+    r = shadeHit(ray, *hit, path, sampler, split);
+    length = hit->t;
+  } else if (!std::isfinite(ray.tmax)) {
+    r = escape(ray, path, sampler, split);  // an absorbing medium leaves nothing of a distant source
+  }  // else stopped by the aft clipping plane (-va): black, not the sky
+  if (path.medium.present() || r.sets_extinction || r.participated || (split && split->medium))
+    participate(r, ray, length, path, split && split->medium ? at_start : sampler, split);
   return r;
-}
-
-void RayEngine::participate(Result& r, const Path& path, double distance, const Split* split) const {
-  const rad::Color& e = r.sets_extinction ? r.extinction : path.extinction;
-  r.sets_extinction = false;
-  if (maxChannel(e) <= 1.0 / kHuge) return;  // no medium
-  rad::Color attenuation;
-  for (int i = 0; i < 3; ++i) {
-    const double optical = distance * e[i];
-    attenuation[i] = optical <= kTiny ? 1.f : optical > 92.0 ? 0.f : static_cast<float>(std::exp(-optical));
-  }
-  r.color = mul(r.color, attenuation);
-  if (!split) return;
-  // Everything the split holds came from this ray (its first hit, or a
-  // pass-through's continuation): all of it crossed this ray's medium.
-  for (auto& c : split->radiance->radiance) c = mul(c, attenuation);
-  if (split->coefficient)
-    for (auto& c : *split->coefficient) c = mul(c, attenuation);
 }
 
 RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, const Path& arriving, Sampler& sampler,
@@ -199,10 +242,12 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, BrtdfMaterial>) return shadeBrtdf(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, AnisoMaterial>) return shadeAniso(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, AshikMaterial>) return shadeAshik(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, MistMaterial>) return shadeMist(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, DielectricMaterial>)
           return shadeDielectric(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, AntimatterMaterial>) return shadeAntimatter(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, PrismMaterial>) return shadePrism(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, BsdfMaterial>) return shadeBsdf(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);
@@ -335,12 +380,12 @@ std::optional<RayEngine::SpecularChild> RayEngine::specularChild(ComponentId id,
                                                                  const Ray& child_ray, const SurfaceHit& hit,
                                                                  const Path& path, Sampler& sampler,
                                                                  const Split* split, Accum& acc,
-                                                                 const rad::Color* child_extinction) const {
+                                                                 const Medium* child_medium) const {
   noteCoefficient(split, id, coef);
   Path child;
   if (!computes(split, id) || !spawn(path, hit.t, kind, &coef, child, sampler)) return std::nullopt;
   routeNoise(split, id, child);
-  if (child_extinction) child.extinction = *child_extinction;
+  if (child_medium) child.medium = *child_medium;
   SpecularChild out{traceRay(child_ray, child, sampler, nullptr), {}};
   out.added = mul(out.traced.color, coef);
   acc.add(id, out.added);
@@ -355,11 +400,9 @@ bool RayEngine::spawn(const Path& parent, double parent_t, RayKind kind, rad::Co
   child.ancestry |= bit(kind);
   child.weight = parent.weight * rw;
   child.eye_distance = parent.eye_distance + parent_t;
-  // The parent's medium took its share of the weight (rayorigin()'s
-  // estimate from the least absorbed channel).
-  if (const double optical = std::min({parent.extinction[0], parent.extinction[1], parent.extinction[2]}) * parent_t;
-      optical > 0.1)
-    child.weight = optical > 92.0 ? 0.0 : child.weight * std::exp(-optical);
+  // The medium the parent crossed lowers the child's weight (rayorigin()'s
+  // estimate, on the least extinguished channel).
+  child.weight *= weightAfter(parent.medium, parent_t);
   child.clip = parent.clip.child(!(bit(kind) & kReflectedBits));
   if (bit(kind) & kReflectedBits) {
     ++child.level;

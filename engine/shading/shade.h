@@ -14,6 +14,7 @@
 #include "engine/ambient/ambient.h"
 #include "engine/shading/components.h"
 #include "engine/shading/light_source.h"
+#include "engine/medium.h"
 #include "engine/shading/material.h"
 #include "engine/shading/pattern.h"
 #include "engine/ray.h"
@@ -75,14 +76,15 @@ class RayEngine {
     // estimates at ambient depth 0 add to it: deeper ones' noise is in the
     // spread of the samples above them.
     double* noise_sink = nullptr;
-    // Radiance's cext: the extinction coefficient per unit distance (per
-    // channel) of the medium the ray travels in, inherited by its children.
-    rad::Color extinction;
+    Medium medium;                // the participating medium the ray travels in (medium.h)
     ClipState clip;               // antimatter's clipping set and crossings (clip_set.h)
   };
   struct Result {
     rad::Color color;
     double distance = kHuge;      // effective distance (rpict -z); kHuge when nothing was hit
+    // The medium's effect on the segment that arrived here is already in
+    // `color` (a mist shader that learnt the ray had started inside it).
+    bool participated = false;
     // Set by a shader that knows better which medium the ray came through
     // (a dielectric hit from inside): `extinction` replaces the path's for
     // the ray's own attenuation (Radiance's shader changing r->cext).
@@ -105,6 +107,9 @@ class RayEngine {
     // Filled when non-null: each component's Monte Carlo variance (see
     // ComponentSample::variance).
     std::array<double, kComponentCount>* variance = nullptr;
+    // Where the medium of the segments before the first hit goes (applied
+    // to the split once the first hit is shaded; null: no medium).
+    PrimaryMedium* medium = nullptr;
     bool wants(ComponentId id) const { return (mask & componentBit(id)) != 0; }
   };
 
@@ -151,11 +156,6 @@ class RayEngine {
   // dielectric and interface (dielectric.cpp).
   Result shadeDielectric(const DielectricMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                          const Path& path, Sampler& sampler, const Split* split) const;
-  // rayparticipate()'s extinction: `r`, the value of a ray that travelled
-  // `distance` in its medium (the path's, or the one its shader set),
-  // attenuated by it, and at a first hit its components and their
-  // coefficients alike.
-  void participate(Result& r, const Path& path, double distance, const Split* split) const;
   Result shadeGlass(const GlassMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
                     Sampler& sampler, const Split* split) const;
   Result shadeMirror(const MirrorMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit, const Path& path,
@@ -178,6 +178,29 @@ class RayEngine {
                     const Path& path, Sampler& sampler, const Split* split) const;
   void ashikGlossy(const AshikHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
   static rad::Color ashikSourceCoefficient(const AshikHit& n, const Vec3& l, double omega);
+  // mist (mist.cpp): the ray goes on with the volume's medium added or
+  // taken away.
+  Result shadeMist(const MistMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                   const Path& path, Sampler& sampler, const Split* split) const;
+  // rayparticipate() for the segment of `ray` of length `length` in
+  // path.medium (or, when a shader set it, r.extinction's clear medium):
+  // extinction of `r.color`, ambient and source light scattered in. Below
+  // the first hit it changes r.color with `sampler`'s numbers. On a primary
+  // segment (split->medium set) it draws from a fork of `sampler` (the
+  // stream as it was when the segment started): the segment of the first
+  // shaded hit changes the split in place (its components, coefficients,
+  // and its direct part gets the light scattered in), the segments before
+  // it compose into the split's record. Does nothing when r.participated is
+  // set; clears it and r.sets_extinction.
+  void participate(Result& r, const Ray& ray, double length, const Path& path, Sampler& sampler,
+                   const Split* split) const;
+  // srcscatter(): the light of path.medium's sources scattered into the segment.
+  rad::Color sourceScatter(const Ray& ray, double length, const Path& path, Sampler& sampler) const;
+  // The medium a primary ray starts in (-me -ma -mg).
+  Medium globalMedium() const;
+  // A primary ray's split once traced: the medium before its first hit applied.
+  static void applyPrimaryMedium(const PrimaryMedium& m, Components& radiance,
+                                 std::array<rad::Color, kComponentCount>* coefficient, bool wants_direct);
   // prism1, prism2 (prism.cpp).
   Result shadePrism(const PrismMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                     const Path& path, Sampler& sampler, const Split* split) const;
@@ -185,12 +208,23 @@ class RayEngine {
   Result shadeAntimatter(const AntimatterMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
                          const Path& path, Sampler& sampler, const Split* split) const;
 
+  // BSDF and aBSDF (bsdf_material.cpp).
+ public:
+  struct BsdfHit;
+
+ private:
+  Result shadeBsdf(const BsdfMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                   const Path& path, Sampler& sampler, const Split* split) const;
+  void sampleDistribution(BsdfHit& h, bool transmission, bool hitfront, const Ray& ray, const SurfaceHit& hit,
+                          const Path& path, Sampler& sampler, const Split* split, Accum& acc,
+                          double& distance) const;
+
   // One specular child ray of component `id` at `hit` (glass's, BRTDfunc's,
   // plastic's pure reflection and transmission): notes the coefficient and,
   // when the split wants the component and spawn() lets the ray go, traces
   // `child_ray` and adds its radiance times the coefficient (as spawn() left
   // it) to `acc`; returns what it traced and what it added. The child
-  // travels in `child_extinction`'s medium when given, else the path's.
+  // travels in `child_medium` when given, else the path's.
   struct SpecularChild {
     Result traced;
     rad::Color added;
@@ -198,7 +232,7 @@ class RayEngine {
   std::optional<SpecularChild> specularChild(ComponentId id, RayKind kind, rad::Color coef, const Ray& child_ray,
                                              const SurfaceHit& hit, const Path& path, Sampler& sampler,
                                              const Split* split, Accum& acc,
-                                             const rad::Color* child_extinction = nullptr) const;
+                                             const Medium* child_medium = nullptr) const;
   // rayorigin(): the child's path; false when -lr/-lw (or roulette) stop it.
   // May scale `coef` (roulette survivors).
   bool spawn(const Path& parent, double parent_t, RayKind kind, rad::Color* coef, Path& child,
@@ -228,8 +262,10 @@ class RayEngine {
   };
   // direct(): adds every source's contribution at `point`, shadow-tested
   // adaptively (-dt, -dc); `normal` faces the arriving ray.
+  // `shadow_weight`: the shadow rays' weight (the path's, less the medium's
+  // estimate up to the point), which sets how finely sources are split.
   void direct(const Vec3& point_world, const Vec3& normal_world, const Path& path, Accum& accum,
-              Sampler& sampler, SourceCoefficient coefficient) const;
+              Sampler& sampler, SourceCoefficient coefficient, double shadow_weight) const;
   // A material's direct light at `hit` (`normal` facing the arriving ray),
   // added to `acc` when the split wants it. At a first hit the shadow-test
   // threshold (-dt) sees the direct light only, so that the direct
@@ -249,6 +285,10 @@ class RayEngine {
   // Per modifier index: the surface's material fails -ae/-ai (use -av only).
   std::vector<char> ambient_excluded_;
   mutable ShardedCounter ray_count_;
+  // Each mist material's light sources (MistMaterial::sources indexes it).
+  std::vector<ScatterSources> mist_sources_;
+  // The options srcscatter() samples a source with: one part (nopart()).
+  RenderOptions scatter_options_;
 };
 
 }  // namespace engine
