@@ -100,6 +100,8 @@ BsdfMaterial decodeBsdf(const parser::Scene& scene, const parser::Object& o, Fun
   m.transform = functions.transform(o, first + 4);
   m.thickness_given = !m.aperture;
   if (m.thickness_given) m.thickness = functions.expression(o, 0, context);
+  // Radiance compares the text, not the value: "0.0" makes a proxy too.
+  m.proxy = m.thickness_given && o.strings[0] != "0";
   for (std::size_t i = 0; i < 3; ++i) m.up[i] = functions.expression(o, first + 1 + i, context);
   if (o.reals.size() >= 3) m.front_diffuse = colorOf(o, 0);
   if (o.reals.size() >= 6) m.back_diffuse = colorOf(o, 3);
@@ -341,6 +343,11 @@ bool isTransparent(const MaterialParams& m) {
   if (const auto* a = std::get_if<AnisoMaterial>(&m)) return a->kind == AnisoMaterial::Kind::trans;
   if (const auto* b = std::get_if<BsdfMaterial>(&m)) return b->aperture;  // Radiance's T_TRANSP
   return false;
+}
+
+bool isBsdfProxy(const MaterialParams& m) {
+  const auto* b = std::get_if<BsdfMaterial>(&m);
+  return b && b->proxy;
 }
 
 }  // namespace engine

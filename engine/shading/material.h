@@ -139,6 +139,7 @@ struct BsdfMaterial {
   std::shared_ptr<const bsdf::Bsdf> data;  // shared by every material naming the same file
   bool aperture = false;                   // aBSDF
   bool thickness_given = false;            // BSDF (aBSDF has none)
+  bool proxy = false;                      // BSDF whose thickness is written other than "0" (isBSDFproxy())
   cal::ExpressionId thickness{};
   std::array<cal::ExpressionId, 3> up{};
   rad::Color front_diffuse, back_diffuse, transmitted_diffuse;  // added to the file's
@@ -210,6 +211,10 @@ MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& funct
 // Radiance's istransp(): a material rays may see through (rpict -i passes
 // through it; a mirror's alternate of this kind is shown to every ray).
 bool isTransparent(const MaterialParams& m);
+
+// Radiance's isBSDFproxy(): a BSDF whose thickness argument is any text but
+// "0" (rpict -i passes through it as through a transparent material).
+bool isBsdfProxy(const MaterialParams& m);
 
 // Radiance's spotout() for a local spotlight: true when the emission
 // direction (from the source towards the receiver, unit) lies outside the cone.

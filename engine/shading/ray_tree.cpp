@@ -199,19 +199,6 @@ RayEngine::Result RayEngine::shadeHit(const Ray& ray, const SurfaceHit& hit, con
   if (modifier == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
   const std::int32_t material = patterns_.entry(modifier).material;
   if (material == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
-  // -i: view rays (and rays passed straight on from them) measure irradiance:
-  // transparent materials are skipped, opaque non-emitters become a
-  // Lambertian of reflectance pi, emitters keep their radiance.
-  if (options_.irradiance && !(path.ancestry & ~(bit(RayKind::primary) | bit(RayKind::trans)))) {
-    const MaterialParams& params = materials_[static_cast<std::size_t>(material)];
-    if (isTransparent(params)) return passThrough(ray, hit, path, sampler, split);
-    if (!std::holds_alternative<EmitterMaterial>(params) && !std::holds_alternative<AntimatterMaterial>(params)) {
-      static constexpr auto kPiF = static_cast<float>(kPi);
-      static constexpr NormalMaterial kLambertian{{kPiF, kPiF, kPiF}, 0, 0, 0, 0, false, false};
-      return shadeNormal(kLambertian, Texturing{nullptr, PatternState{{1.f, 1.f, 1.f}, hit.perturbation}}, ray, hit,
-                         path, sampler, split);
-    }
-  }
   // A mesh's interpolated normals perturb the surface before any texture.
   return shadeMaterial(modifier, ray, hit, path, sampler, split, PatternState{{1.f, 1.f, 1.f}, hit.perturbation});
 }
@@ -229,8 +216,27 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
   if (e.material == parser::kVoid) return passThrough(ray, hit, path, sampler, split);
   if (const Patterns::Mixture* mix = patterns_.mixture(e.material))
     return shadeMixture(*mix, state, ray, hit, path, sampler, split);
-  const Texturing tx{&e, state};
   const MaterialParams& params = materials_[static_cast<std::size_t>(e.material)];
+  // -i (Radiance's raytirrad()): view rays, and rays passed straight on from
+  // them, measure irradiance. Checked here, where every material is reached
+  // (an object's, a mixture's, an illum's or mirror's alternate, what
+  // antimatter shows inside), as rpict checks it in rayshade(): transparent
+  // materials and BSDF proxies are passed through, light sources and
+  // antimatter keep their own shading, and every other material becomes a
+  // Lambertian of reflectance pi, so that its radiance is the irradiance.
+  if (options_.irradiance && !(path.ancestry & ~(bit(RayKind::primary) | bit(RayKind::trans)))) {
+    if (isTransparent(params) || isBsdfProxy(params)) return passThrough(ray, hit, path, sampler, split);
+    if (!std::holds_alternative<EmitterMaterial>(params) && !std::holds_alternative<AntimatterMaterial>(params) &&
+        !std::holds_alternative<std::monostate>(params)) {
+      static constexpr auto kPiF = static_cast<float>(kPi);
+      static constexpr NormalMaterial kLambertian{{kPiF, kPiF, kPiF}, 0, 0, 0, 0, false, false};
+      // Radiance sets the pattern colour to white but keeps the normal's
+      // perturbation (a texture's, or a mesh's interpolated normals).
+      return shadeNormal(kLambertian, Texturing{nullptr, PatternState{{1.f, 1.f, 1.f}, state.perturbation}}, ray,
+                         hit, path, sampler, split);
+    }
+  }
+  const Texturing tx{&e, state};
   return std::visit(
       [&](const auto& m) -> Result {
         using T = std::decay_t<decltype(m)>;

@@ -399,6 +399,42 @@ TEST(Shade, IrradianceMode) {
   expectColor(c, expected, expected, expected, 1e-5);
 }
 
+TEST(Shade, IrradianceModeReplacesEveryOpaqueMaterial) {
+  // Under -i the first surface a view ray shades is a white Lambertian of
+  // reflectance pi whatever its material: plastic, metal and a mirror all
+  // give the irradiance E = L omega cos(theta) of an oblique sun, and -av
+  // adds pi times the ambient value.
+  const Vec3 sun = Vec3(0, 1, 2).normalized();
+  const double omega = solidAngle(0.5);
+  const double e = 1e4 * omega * sun.z();
+  for (const std::string material :
+       {"void plastic m 0 0 5 .2 .3 .4 .05 .1\n", "void metal m 0 0 5 .8 .6 .4 .9 0\n", "void mirror m 0 0 3 .9 .9 .9\n"}) {
+    const World w(kSun + sunAt(sun) + material + square("m", "floor", -10, -10, 10, 10, 0));
+    RenderOptions o;
+    o.irradiance = true;
+    o.ambient_value = {.01f, .02f, .03f};
+    const rad::Color c = traceOnce(w.engine(o), ray({0, 0, 1}, Vec3(.3, -.2, -1)));
+    expectColor(c, e + kPi * .01, e + kPi * .02, e + kPi * .03, 1e-5);
+  }
+}
+
+TEST(Shade, IrradianceModeReachesAlternatesAndKeepsSources) {
+  // rpict checks -i wherever a material is shaded (rayshade()): an illum's
+  // alternate measures irradiance too; a light source keeps its radiance.
+  const World w(kSun + sunAt({0, 0, 1}) + "void plastic grey 0 0 5 .2 .2 .2 0 0\n" +
+                "void illum win 1 grey 0 3 50 50 50\n" + square("win", "window", -1, -1, 1, 1, 2) +
+                "void light lamp 0 0 3 7 8 9\n" + square("lamp", "panel", 4, -1, 6, 1, 2));
+  RenderOptions o;
+  o.irradiance = true;
+  const auto e = w.engine(o);
+  const double sunlight = 1e4 * solidAngle(0.5);
+  expectColor(traceOnce(e, ray({0, 0, 3}, {0, 0, -1})), sunlight, sunlight, sunlight, 1e-5);
+  expectColor(traceOnce(e, ray({5, 0, 3}, {0, 0, -1})), 7, 8, 9);
+  o.irradiance = false;  // without -i the alternate is grey plastic
+  const double grey = .2 * sunlight / kPi;
+  expectColor(traceOnce(w.engine(o), ray({0, 0, 3}, {0, 0, -1})), grey, grey, grey, 1e-5);
+}
+
 TEST(Tracer, PlasticPlaneOnSceneGeometry) {
   const parser::Scene scene = parser::parseText(kSun + sunAt({0, 0, 1}) + "void plastic p 0 0 5 .5 .4 .3 0 0\n" +
                                                      square("p", "floor", -10, -10, 10, 10, 0),

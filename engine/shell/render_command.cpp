@@ -171,7 +171,6 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
                                     static_cast<float>(medium.extinction[2]));
   ro.medium_albedo = rad::Color(static_cast<float>(medium.albedo[0]), static_cast<float>(medium.albedo[1]),
                                 static_cast<float>(medium.albedo[2]));
-  if (ro.irradiance) refuse("-i");
   if (pic.x_max_pixels <= 0 || pic.y_max_pixels <= 0)
     throw rad::FormatError("-x and -y must be positive");
   if (pic.x_max_pixels > 1 << 15 || pic.y_max_pixels > 1 << 15)
