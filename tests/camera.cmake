@@ -3,7 +3,7 @@
 find_program(CAMERA_BASH bash)
 if(CAMERA_BASH AND TARGET tpict AND TARGET apict AND TARGET capict AND TARGET getinfo AND TARGET pcomb
    AND TARGET pcompare)
-  foreach(case irradiance)
+  foreach(case irradiance resolution dof sequence)
     add_test(NAME camera.${case}
              COMMAND ${CAMERA_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/camera_test.sh ${case}
                      $<TARGET_FILE_DIR:tpict> ${CMAKE_CURRENT_SOURCE_DIR}/data
@@ -19,4 +19,13 @@ if(TARGET tpict AND TARGET pcompare)
                              TPICT_PATH="$<TARGET_FILE:tpict>" PCOMPARE_PATH="$<TARGET_FILE:pcompare>")
   add_dependencies(irradiance_conformance_test tpict pcompare)
   gtest_discover_tests(irradiance_conformance_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+if(TARGET tpict)
+  add_executable(dof_conformance_test ${CMAKE_CURRENT_LIST_DIR}/dof_conformance_test.cpp)
+  target_link_libraries(dof_conformance_test PRIVATE rad GTest::gtest_main)
+  target_include_directories(dof_conformance_test PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(dof_conformance_test PRIVATE CAPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             TPICT_PATH="$<TARGET_FILE:tpict>")
+  add_dependencies(dof_conformance_test tpict)
+  gtest_discover_tests(dof_conformance_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()

@@ -120,7 +120,7 @@ errors)
   expect_fail_with 1 "command line error at '-qq'" "$TPICT" -qq room.rad
   expect_fail_with 1 "command line error at '-x'" "$TPICT" -x abc room.rad
   expect_fail_with 1 "command line error at '-bvx'" "$TPICT" -bvx room.rad
-  expect_fail_with 1 "option -pd not supported yet" "$TPICT" -pd .1 room.rad
+  expect_fail_with 1 "-o: bad output file specification" "$TPICT" -o 'x%s.hdr' room.rad
   # The global medium's options: out-of-range values are refused, with the option named.
   expect_fail_with 1 "-me: negative extinction coefficient" "$TPICT" -me .1 -.1 .1 room.rad
   expect_fail_with 1 "-ma: albedo outside 0..1" "$TPICT" -ma .5 1.5 .5 room.rad

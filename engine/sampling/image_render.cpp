@@ -2,14 +2,33 @@
 
 #include <functional>
 
+#include "engine/sampling/aperture.h"
+
 namespace engine {
 
 std::optional<Ray> cellRay(const ImageSetup& s, int x, int row_from_top, Sampler& sampler) {
   const int y = s.yres - 1 - row_from_top;
   const double jx = 0.5 + s.jitter * (0.5 - sampler.next1D());
   const double jy = 0.5 + s.jitter * (0.5 - sampler.next1D());
-  const auto vr = rad::viewRay(s.frame, (x + jx) / s.xres, (y + jy) / s.yres);
+  const double h = (x + jx) / s.xres, v = (y + jy) / s.yres;
+  auto vr = rad::viewRay(s.frame, h, v);
   if (!vr) return std::nullopt;
+  if (s.previous && s.motion > 0) {
+    if (const auto last = rad::viewRay(*s.previous, h, v)) {
+      const double d = s.motion * (0.5 - sampler.next1D());
+      vr->max_distance_world = (1 - d) * vr->max_distance_world + d * last->max_distance_world;
+      vr->origin_world = (1 - d) * vr->origin_world + d * last->origin_world;
+      const rad::Vec3 dir = (1 - d) * vr->direction_unit + d * last->direction_unit;
+      const double length = dir.norm();
+      if (length == 0.0) return std::nullopt;
+      vr->direction_unit = dir / length;
+    }
+  }
+  if (s.aperture > 0) {
+    const ApertureSample lens{sampler.next1D(), sampler.next1D(), sampler.next1D()};
+    vr = throughAperture(s.frame, *vr, s.aperture, lens);
+    if (!vr) return std::nullopt;
+  }
   Ray ray;
   ray.origin_world = vr->origin_world;
   ray.dir_world = vr->direction_unit;

@@ -19,6 +19,11 @@ struct ImageSetup {
   int xres = 0, yres = 0;       // grid cells (pixels for tpict)
   double jitter = 0.67;         // -pj
   std::uint64_t seed = 0;
+  double aperture = 0;          // -pd: the lens's diameter (world units; 0: a pinhole)
+  // -pm: the previous frame's view, and how far (a fraction of the move from
+  // it) each ray is drawn towards or beyond it at random: rpict's motion blur.
+  std::optional<rad::ViewFrame> previous;
+  double motion = 0;
 };
 
 // The sampler for cell (x, row), row 0 at the top: its stream is fixed by the
@@ -28,8 +33,13 @@ inline Sampler cellSampler(const ImageSetup& s, int x, int row, std::uint32_t sa
 }
 
 // rpict's sample position for cell (x, y), y = 0 at the bottom: ((x + j)/X, (y + j)/Y)
-// with j = 0.5 + pj (0.5 - rand) drawn per coordinate. No ray when the
-// position lies outside a fisheye view's circle.
+// with j = 0.5 + pj (0.5 - rand) drawn per coordinate; with -pm, the ray
+// through the same position of the previous frame's view is blended in (a
+// weight d = pm (0.5 - rand), the next number of the cell's stream, as
+// rpict's pixvalue() does); with -pd, the ray
+// then goes through a random point of the lens (aperture.h), three more
+// numbers of the cell's stream. No ray when the position lies outside a
+// fisheye view's circle.
 std::optional<Ray> cellRay(const ImageSetup& s, int x, int row_from_top, Sampler& sampler);
 
 // Radiance of one jittered sample in each cell of rows [row_begin, row_end),

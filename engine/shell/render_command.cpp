@@ -16,14 +16,6 @@ static_assert(PictureOptions{}.sample_threshold == componentInfo(ComponentId::di
 
 namespace {
 
-// Options rpict lists that the engine does not implement yet: they appear in
-// -defaults with rpict's default, and a different value is refused rather
-// than silently ignored.
-struct Unsupported {
-  double pixel_motion = 0.0;       // -pm
-  double pixel_dof = 0.0;          // -pd
-};
-
 // The global medium's options, checked once parsed.
 struct MediumOptions {
   double extinction[3] = {0, 0, 0};  // -me
@@ -77,6 +69,20 @@ rad::OptionEntry ambientList(const std::string& name, bool include, bool from_fi
 
 }  // namespace
 
+bool validOutputSpec(const std::string& spec) {
+  int numbers = 0;
+  for (std::size_t i = 0; i < spec.size(); ++i) {
+    if (spec[i] != '%') continue;
+    if (++i < spec.size() && spec[i] == '%') continue;
+    // Flags and a width, then d: what printf formats an int with safely.
+    while (i < spec.size() && std::strchr("-+ 0#", spec[i]) != nullptr) ++i;
+    std::size_t digits = 0;
+    for (; i < spec.size() && spec[i] >= '0' && spec[i] <= '9'; ++i) ++digits;
+    if (digits > 3 || i >= spec.size() || spec[i] != 'd' || ++numbers > 1) return false;
+  }
+  return true;
+}
+
 std::string programName(const std::vector<std::string>& argv) {
   if (argv.empty()) return "tpict";
   const auto slash = argv[0].rfind('/');
@@ -90,7 +96,6 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
   RenderCommand cmd;
   PictureOptions& pic = cmd.picture;
   RenderOptions& ro = cmd.render;
-  Unsupported unsupported;
   MediumOptions medium;
   double av[3] = {0, 0, 0};
 
@@ -104,8 +109,8 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
              "CIE XYZ color output"));
   p.addReal("-pa", &pic.pixel_aspect, "pixel aspect ratio");
   p.addReal("-pj", &pic.pixel_jitter, "pixel jitter");
-  p.addReal("-pm", &unsupported.pixel_motion, "pixel motion");
-  p.addReal("-pd", &unsupported.pixel_dof, "pixel depth-of-field");
+  p.addReal("-pm", &pic.pixel_motion, "pixel motion");
+  p.addReal("-pd", &pic.pixel_dof, "pixel depth-of-field");
   p.addInt("-ps", &pic.sample_spacing, "pixel sample");
   p.addReal("-pt", &pic.sample_threshold, "pixel threshold");
   p.addInt("-t", &pic.report_interval_s, "time between reports");
@@ -144,6 +149,9 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
   p.addInt("-lr", &ro.max_reflections, "limit reflection");
   p.addReal("-lw", &ro.min_weight, "limit weight", "%.2e");
   p.addInt("-n", &pic.threads, "worker threads (0: all cores)");
+  // A frame sequence and its files: not in rpict's -defaults listing.
+  p.addInt("-S", &pic.sequence_start, "frame sequence start").defaults = {};
+  p.addString("-o", &cmd.output_spec, "");
   if (extra) extra(p);
 
   if (environment) cmd.raypath = environment("RAYPATH").value_or(cmd.raypath);
@@ -155,11 +163,9 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
   ro.ambient_value = rad::Color(static_cast<float>(av[0]), static_cast<float>(av[1]),
                                 static_cast<float>(av[2]));
 
-  auto refuse = [](const char* option) {
-    throw rad::FormatError(std::string("option ") + option + " not supported yet");
-  };
-  if (unsupported.pixel_motion != 0) refuse("-pm");
-  if (unsupported.pixel_dof != 0) refuse("-pd");
+  if (!cmd.output_spec.empty() && !validOutputSpec(cmd.output_spec))
+    throw rad::FormatError("-o: bad output file specification '" + cmd.output_spec +
+                           "' (one %d for the frame number at most, %% for a percent sign)");
   for (int i = 0; i < 3; ++i) {
     if (!(medium.extinction[i] >= 0)) throw rad::FormatError("-me: negative extinction coefficient");
     if (!(medium.albedo[i] >= 0 && medium.albedo[i] <= 1)) throw rad::FormatError("-ma: albedo outside 0..1");

@@ -2,7 +2,11 @@
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <chrono>
 #include <cstdio>
@@ -32,7 +36,6 @@ RenderSession::RenderSession(const std::vector<std::string>& argv, const ExtraOp
                              const rad::EnvironmentLookup& environment)
     : program_(programName(argv)), cmd_(parseRenderCommand(argv, extra, environment)) {}
 
-RenderSession::~RenderSession() = default;
 
 bool RenderSession::answerInfoRequest() const {
   using Request = rad::ParsedCommandLine::Request;
@@ -48,10 +51,10 @@ bool RenderSession::answerInfoRequest() const {
 }
 
 void RenderSession::prepare() {
-  const rad::ViewFrame frame = rad::setupView(cmd_.view);
-  const rad::FittedResolution res = rad::fitResolution(
-      frame.aspect(), cmd_.picture.pixel_aspect, cmd_.picture.x_max_pixels, cmd_.picture.y_max_pixels);
-  pixel_aspect_ = res.pixel_aspect;
+  view_ = cmd_.view;
+  if (cmd_.picture.sequence_start > 0 && cmd_.scene_files.empty())
+    throw rad::FormatError("-S: the views come from standard input, so the scene must be given as arguments");
+  (void)rad::setupView(view_);  // the view is checked before the scene is read
 
   parser::ParseOptions scene_options;
   scene_options.commands.raypath = cmd_.raypath;
@@ -88,11 +91,99 @@ void RenderSession::prepare() {
 
   threads_ = cmd_.picture.threads > 0 ? cmd_.picture.threads : tbb::info::default_concurrency();
   limit_ = std::make_unique<ParallelismLimit>(threads_);
-  setup_ = ImageSetup{frame, res.x_pixels, res.y_pixels, cmd_.picture.pixel_jitter, render.seed};
+  seed_ = render.seed;
+  if (cmd_.picture.sequence_start <= 0) setupFrame(std::nullopt);
+}
+
+void RenderSession::setupFrame(const std::optional<rad::ViewFrame>& previous) {
+  const rad::ViewFrame frame = rad::setupView(view_);
+  const rad::FittedResolution res = rad::fitResolution(
+      frame.aspect(), cmd_.picture.pixel_aspect, cmd_.picture.x_max_pixels, cmd_.picture.y_max_pixels);
+  pixel_aspect_ = res.pixel_aspect;
+  // A view so narrow that one size rounds to no pixels: rpict writes an
+  // empty picture (a 0 x 0 resolution line), with a warning, and succeeds.
+  const bool empty = res.x_pixels <= 0 || res.y_pixels <= 0;
+  setup_ = ImageSetup{frame, empty ? 0 : res.x_pixels, empty ? 0 : res.y_pixels, cmd_.picture.pixel_jitter,
+                      seed_, cmd_.picture.pixel_dof};
+  if (empty && cmd_.picture.warnings) std::fprintf(stderr, "%s: warning - empty output picture\n", program_.c_str());
+  // -pm: rays blur towards the previous frame's; a frame whose view did
+  // not move has nothing to blur.
+  if (previous && cmd_.picture.pixel_motion > 1e-6 && !(previous->view == frame.view)) {
+    setup_.previous = previous;
+    setup_.motion = cmd_.picture.pixel_motion;
+  }
+}
+
+RenderSession::Frame RenderSession::nextFrame() {
+  closeOutput();
+  const PictureOptions& pic = cmd_.picture;
+  if (pic.sequence_start <= 0) {
+    if (frames_started_++ > 0) return Frame::kEnd;
+  } else {
+    // rpict's nextview(): the next line that is a view line and sets a view option.
+    // The frame before; for the first, the command line's view unless the
+    // sequence starts at 1 (rpict keeps it as its last view then too).
+    std::optional<rad::ViewFrame> previous;
+    if (frames_started_ > 0) previous = setup_.frame;
+    else if (pic.sequence_start > 1) previous = rad::setupView(cmd_.view);
+    const rad::View before = view_;
+    bool found = false;
+    char line[4096];
+    while (!found && std::fgets(line, sizeof line, stdin) != nullptr) {
+      rad::View v = view_;
+      if (rad::isViewLine(line, program_) && rad::scanViewOptions(v, line) > 0) {
+        view_ = v;
+        found = true;
+      }
+    }
+    if (!found) return Frame::kEnd;
+    frame_ = pic.sequence_start + frames_started_++;
+    try {
+      setupFrame(previous);
+    } catch (const rad::FormatError& e) {
+      view_ = before;
+      throw rad::FormatError("frame " + std::to_string(frame_) + ": " + e.what());
+    }
+  }
+  if (cmd_.output_spec.empty()) return Frame::kRender;
+  char name[4096];
+  std::snprintf(name, sizeof name, cmd_.output_spec.c_str(), frame_);  // validOutputSpec(): one %d at most
+  const int fd = ::open(name, O_WRONLY | O_CREAT | O_EXCL, 0666);
+  if (fd < 0) {
+    if (errno == EEXIST && pic.sequence_start > 0) return Frame::kSkip;  // not clobbered
+    throw rad::IoError(rad::FileLoc{name}, std::string("cannot open output file: ") + std::strerror(errno));
+  }
+  output_ = ::fdopen(fd, "wb");
+  if (output_ == nullptr) {
+    ::close(fd);
+    output_ = stdout;
+    throw rad::IoError(rad::FileLoc{name}, std::string("cannot open output file: ") + std::strerror(errno));
+  }
+  output_name_ = name;
+  return Frame::kRender;
+}
+
+void RenderSession::closeOutput() {
+  if (output_ == stdout) return;
+  const bool failed = std::fclose(output_) != 0;
+  output_ = stdout;
+  const std::string name = output_name_;
+  output_name_ = "<stdout>";
+  if (failed) throw rad::IoError(rad::FileLoc{name}, std::string("write error: ") + std::strerror(errno));
+}
+
+RenderSession::~RenderSession() {
+  if (output_ != stdout) std::fclose(output_);
 }
 
 rad::Header RenderSession::outputHeader() const {
-  rad::Header h = rendererHeader(cmd_.header_words, cmd_.view, pixel_aspect_, cmd_.picture.output_xyz);
+  rad::Header h = rendererHeader(cmd_.header_words, view_, pixel_aspect_, cmd_.picture.output_xyz);
+  if (cmd_.picture.sequence_start > 0) {
+    // rpict's FRAME= line, just before the view.
+    auto at = h.lines.begin();
+    while (at != h.lines.end() && !at->starts_with("VIEW=")) ++at;
+    h.lines.insert(at, "FRAME=" + std::to_string(frame_));
+  }
   if (octree_header_.empty()) return h;
   // rpict copies the octree's header (its "#?RADIANCE" line first) before
   // its own lines.
@@ -103,7 +194,7 @@ rad::Header RenderSession::outputHeader() const {
 }
 
 void RenderSession::writePicture(const RowProducer& produce, int band_rows) {
-  rad::ByteOutput out(stdout, "<stdout>");
+  rad::ByteOutput out(output_, output_name_);
   ScanlineWriter writer(out, outputHeader(), setup_.xres, setup_.yres, cmd_.picture.output_xyz);
   ProgressReporter progress(program_, cmd_.picture.report_interval_s, isatty(STDERR_FILENO) != 0);
   progress.start(tracer_->rayCount());
@@ -118,6 +209,8 @@ void RenderSession::writePicture(const RowProducer& produce, int band_rows) {
     progress.update(end, setup_.yres, tracer_->rayCount());
   }
   progress.finish(tracer_->rayCount());
+  out.flush();
+  ++pictures_;
   // With -t, what the irradiance cache holds at the end (rpict says nothing
   // of it; bench/ambient_bench.sh reads this line).
   if (const Tracer::AmbientStats cache = tracer_->ambientStats(); cmd_.picture.report_interval_s > 0 && cache.records)
@@ -136,7 +229,15 @@ int runRenderer(int argc, char** argv, const rad::EnvironmentLookup& environment
     if (session.answerInfoRequest()) return 0;
     if (program.validate) program.validate(session.command());
     session.prepare();
-    program.render(session);
+    for (RenderSession::Frame f; (f = session.nextFrame()) != RenderSession::Frame::kEnd;) {
+      if (f == RenderSession::Frame::kSkip) continue;
+      if (session.image().xres == 0)
+        session.writePicture([](int, int, rad::Color*) {});  // the header and a 0 x 0 picture
+      else
+        program.render(session);
+    }
+    if (session.picturesWritten() == 0 && session.command().picture.warnings)
+      std::fprintf(stderr, "%s: warning - no output produced\n", name.c_str());
     return 0;
   });
 }

@@ -3,7 +3,10 @@
 // command line, set up the view and resolution, read the scene and build the
 // tracer (all the validation, before any output), then stream the picture
 // with rpict's header and progress reports.
+#include <cstdint>
+#include <cstdio>
 #include <functional>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,6 +37,20 @@ class RenderSession {
   // file:line). Nothing has been written when it throws.
   void prepare();
 
+  // The next picture to render (after prepare()). Without -S there is one,
+  // the command line's view: the first call gives kRender, the next kEnd.
+  // With -S every picture is a frame: the next view line on standard input
+  // (rpict's: VIEW= or a renderer's command line) changes the view, frames
+  // are numbered from -S, and kEnd comes at the input's end; with -pm each
+  // frame after the first blurs from the previous frame's view. With -o the
+  // picture goes to its own file (%d: the frame number), created new: in a
+  // sequence a frame whose file exists is skipped (kSkip), as rpict does
+  // not clobber it; a single picture's existing file is an error.
+  enum class Frame : std::uint8_t { kRender, kSkip, kEnd };
+  Frame nextFrame();
+  // Pictures written so far.
+  int picturesWritten() const { return pictures_; }
+
   const RenderCommand& command() const { return cmd_; }
   const ImageSetup& image() const { return setup_; }
   const Tracer& tracer() const { return *tracer_; }
@@ -55,6 +72,16 @@ class RenderSession {
   std::unique_ptr<parser::Scene> scene_;
   std::vector<std::string> octree_header_;  // an octree's header lines, when the scene is one
   std::unique_ptr<Tracer> tracer_;
+  // The view of the picture being made, and the frame before it (-S).
+  void setupFrame(const std::optional<rad::ViewFrame>& previous);
+  rad::View view_;
+  int frame_ = 0;        // the frame number (-S), 0 for a single picture
+  int frames_started_ = 0;
+  int pictures_ = 0;
+  std::uint64_t seed_ = 0;
+  std::FILE* output_ = stdout;
+  std::string output_name_ = "<stdout>";
+  void closeOutput();
   ImageSetup setup_;
   double pixel_aspect_ = 1.0;
   int threads_ = 1;
