@@ -10,6 +10,7 @@
 
 #include "engine/sampling/adaptive_grid.h"
 #include "engine/sampling/image_render.h"
+#include "engine/shell/interrupts.h"
 #include "engine/shell/render_session.h"
 #include "rad/options.h"
 
@@ -21,9 +22,17 @@ constexpr const char* kUsage =
     "more than -pt are split down to single cells, the others interpolated.\n"
     "-ps 1 traces every cell (the same picture as tpict). apict -defaults lists\n"
     "every option; -n N sets the thread count.\n";
+
+// SIGINT, SIGTERM, SIGHUP: the handler only records the signal; the render
+// polls it (engine/sampling/cancel.h). A second signal ends the process at once.
+engine::CancelFlag interrupted{0};  // the one global: a signal handler has no other way out
+void onInterrupt(int signal_number) {
+  if (interrupted.exchange(signal_number) != 0) _exit(engine::kExitSignal);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
+  engine::installInterruptHandler(onInterrupt);
   // The process environment is read here only, and passed down.
   return engine::runRenderer(argc, argv, rad::environmentLookup(environ), {kUsage, {}, {}, [](engine::RenderSession& session) {
     const engine::ImageSetup& image = session.image();
@@ -35,8 +44,9 @@ int main(int argc, char** argv) {
     test.threshold = session.command().picture.sample_threshold;
     // The tiles go through the tracer, whose irradiance cache then fills in
     // an order fixed by the grid (with -ps 1 tpict's order).
-    test.runner = [&tracer](std::size_t count, const std::function<void(std::size_t)>& task) {
-      tracer.runTasks(count, task);
+    test.runner = [&tracer, &session](std::size_t count, const std::function<void(std::size_t)>& task) {
+      engine::runCancellable([&tracer](std::size_t n, const std::function<void(std::size_t)>& t) { tracer.runTasks(n, t); },
+                             session.cancel(), count, task);
     };
     const engine::AdaptiveResult grid = engine::adaptiveSample(
         image.xres, image.yres, [&](int x, int row) -> engine::CellSample {
@@ -45,9 +55,13 @@ int main(int argc, char** argv) {
           // Components summed in their order, as tpict and capict sum them.
           return ray ? tracer.traceComponents(*ray, sampler).total() : rad::Color{};
         }, test);
-    session.writePicture([&](int begin, int end, rad::Color* out) {
+    // The grid is whole before any row is written: apict interrupted while
+    // sampling leaves no picture (while writing, the rows written so far),
+    // and -r/-ro sample the whole grid again, writing the rows still missing.
+    session.writePicture([&](int begin, int end, rad::Color* out, float* depth) {
       std::memcpy(out, grid.value.data() + static_cast<size_t>(begin) * image.xres,
                   sizeof(rad::Color) * static_cast<size_t>(end - begin) * image.xres);
+      if (depth) engine::primaryDepthRows(tracer, image, begin, end, depth);
     });
-  }});
+  }}, &interrupted);
 }

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "engine/sampling/component_sampler.h"
+#include "engine/shell/interrupts.h"
 #include "engine/shell/picture_output.h"
 #include "engine/shell/render_session.h"
 #include "rad/byte_io.h"
@@ -22,6 +23,13 @@
 #include "rad/picture.h"
 
 namespace {
+
+// SIGINT, SIGTERM, SIGHUP: the handler only records the signal; the render
+// polls it (engine/sampling/cancel.h). A second signal ends the process at once.
+engine::CancelFlag interrupted{0};  // the one global: a signal handler has no other way out
+void onInterrupt(int signal_number) {
+  if (interrupted.exchange(signal_number) != 0) _exit(engine::kExitSignal);
+}
 
 struct CapictOptions {
   engine::ComponentSamplerOptions sampling = engine::defaultComponentSampling();
@@ -96,7 +104,9 @@ void render(engine::RenderSession& session, CapictOptions& opts) {
   const engine::ImageSetup& image = session.image();
   opts.sampling.keep_buffers = !opts.components_prefix.empty() || !opts.exr_path.empty();
   opts.sampling.keep_light = !opts.exr_path.empty();
-  const engine::ComponentBuffers buffers = engine::sampleComponents(session.tracer(), image, opts.sampling);
+  // Every pass's tiles stop at a signal (cancel.h).
+  const engine::CancellableTracer tracer(session.tracer(), session.cancel());
+  const engine::ComponentBuffers buffers = engine::sampleComponents(tracer, image, opts.sampling);
   if (pic.report_interval_s > 0) {
     // With -t, where the time went: what bench figures and -ps/-pt tuning need.
     const double cells = static_cast<double>(image.xres) * image.yres;
@@ -150,15 +160,20 @@ void render(engine::RenderSession& session, CapictOptions& opts) {
     rad::writeExrFile(opts.exr_path, image.xres, image.yres, layers, channels);
   }
 
-  session.writePicture([&](int begin, int end, rad::Color* out) {
+  // As apict's, the composite is whole before any row is written; -r/-ro
+  // sample every pass again and write the rows still missing (the
+  // component files are written whole each time).
+  session.writePicture([&](int begin, int end, rad::Color* out, float* depth) {
     std::memcpy(out, buffers.composite.data() + static_cast<size_t>(begin) * image.xres,
                 sizeof(rad::Color) * static_cast<size_t>(end - begin) * image.xres);
+    if (depth) engine::primaryDepthRows(session.tracer(), image, begin, end, depth);
   });
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  engine::installInterruptHandler(onInterrupt);
   CapictOptions opts;
   engine::RendererProgram program;
   program.usage = usage();
@@ -172,5 +187,5 @@ int main(int argc, char** argv) {
   };
   program.render = [&](engine::RenderSession& session) { render(session, opts); };
   // The process environment is read here only, and passed down.
-  return engine::runRenderer(argc, argv, rad::environmentLookup(environ), program);
+  return engine::runRenderer(argc, argv, rad::environmentLookup(environ), program, &interrupted);
 }

@@ -7,6 +7,7 @@
 
 #include "engine/ray.h"
 #include "engine/sampler.h"
+#include "engine/sampling/cancel.h"
 #include "engine/sampling/tile_order.h"
 #include "engine/tracer.h"
 #include "rad/color.h"
@@ -38,7 +39,18 @@ std::optional<Ray> cellRay(const ImageSetup& s, int x, int row_from_top, Sampler
 // irradiance cache, the picture is the same whatever the thread count when
 // the rows come in bands of kBandTiles tile rows (RenderSession's
 // writePicture with that band), and then the same as apict -ps 1's.
+//
+// `depth`, when given, receives each cell's rpict -z value the same way:
+// the effective distance of its ray (Tracer::trace's, kHuge when it hits
+// nothing), 0 for a cell without a ray. `cancel`: see cancel.h (tiles stop,
+// RenderCancelled is thrown).
 void renderStratifiedRows(const Tracer& tracer, const ImageSetup& s, int row_begin, int row_end,
-                          rad::Color* out);
+                          rad::Color* out, float* depth = nullptr, const CancelFlag* cancel = nullptr);
+
+// The -z values of rows [row_begin, row_end) for the adaptive renderers,
+// whose interpolated cells have no ray of their own: the distance from the
+// view origin to the first surface along each cell's primary ray (the same
+// jittered ray as its sample), kHuge when it hits nothing, 0 without a ray.
+void primaryDepthRows(const ComponentTracer& tracer, const ImageSetup& s, int row_begin, int row_end, float* depth);
 
 }  // namespace engine

@@ -54,4 +54,14 @@ void ScanlineWriter::writeRows(const rad::Color* rows, int count) {
   out_.flush();
 }
 
+void ScanlineWriter::writeRgbeRows(const rad::Rgbe* rows, int count) {
+  for (int r = 0; r < count; ++r) {
+    encoded_.clear();
+    rad::encodeScanline(rows + static_cast<size_t>(r) * xres_, xres_, encoded_);
+    out_.write(encoded_.data(), encoded_.size());
+  }
+  rows_written_ += count;
+  out_.flush();
+}
+
 }  // namespace engine

@@ -24,6 +24,8 @@ class ScanlineWriter {
   // Writes `count` rows of xres pixels each, top row first, and flushes.
   // Radiance RGB in, converted to rpict's XYZ (179 lm/W) when xyz.
   void writeRows(const rad::Color* rows, int count);
+  // Writes `count` rows already in RGBE (a recovered picture's), and flushes.
+  void writeRgbeRows(const rad::Rgbe* rows, int count);
   int rowsWritten() const { return rows_written_; }
 
  private:

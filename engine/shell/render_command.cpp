@@ -75,6 +75,18 @@ rad::OptionEntry ambientList(const std::string& name, bool include, bool from_fi
   return e;  // not listed by -defaults, as in rpict
 }
 
+// A file-name option with no -defaults line (rpict lists none of -z -e -r -ro).
+rad::OptionEntry fileOption(const std::string& name, std::function<void(const std::string&)> set) {
+  rad::OptionEntry e;
+  e.name = name;
+  e.apply = [set](std::span<const std::string> words) {
+    if (words.size() < 2) return -1;
+    set(words[1]);
+    return 1;
+  };
+  return e;
+}
+
 }  // namespace
 
 std::string programName(const std::vector<std::string>& argv) {
@@ -144,6 +156,11 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
   p.addInt("-lr", &ro.max_reflections, "limit reflection");
   p.addReal("-lw", &ro.min_weight, "limit weight", "%.2e");
   p.addInt("-n", &pic.threads, "worker threads (0: all cores)");
+  SideFiles& files = cmd.files;
+  p.add(fileOption("-z", [&files](const std::string& f) { files.depth_file = f; }));
+  p.add(fileOption("-e", [&files](const std::string& f) { files.error_file = f; }));
+  p.add(fileOption("-r", [&files](const std::string& f) { files.recover_file = f, files.recover_in_place = false; }));
+  p.add(fileOption("-ro", [&files](const std::string& f) { files.recover_file = f, files.recover_in_place = true; }));
   if (extra) extra(p);
 
   if (environment) cmd.raypath = environment("RAYPATH").value_or(cmd.raypath);

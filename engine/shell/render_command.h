@@ -26,12 +26,21 @@ struct PictureOptions {
   bool warnings = true;            // -w: print the scene's warnings
 };
 
+// rpict's files beside the picture (none has a -defaults line in rpict).
+struct SideFiles {
+  std::string depth_file;     // -z: raw floats, one per pixel, in scanline order
+  std::string error_file;     // -e: messages appended there instead of stderr
+  std::string recover_file;   // -r / -ro: the picture an interrupted run left
+  bool recover_in_place = false;  // -ro: the output goes to recover_file itself
+};
+
 struct RenderCommand {
   rad::ParsedCommandLine::Request request = rad::ParsedCommandLine::Request::kRun;
   std::string defaults_text;        // for -defaults
   rad::View view;
   PictureOptions picture;
   RenderOptions render;
+  SideFiles files;
   std::vector<std::string> header_words;  // argv[0] and the options, for the header
   std::vector<std::string> scene_files;   // operands: .rad files, "-" for stdin
   std::string raypath{rad::kDefaultRaypath};  // RAYPATH: where inline xform commands and -aE/-aI find files

@@ -1,13 +1,19 @@
 #include "engine/shell/render_session.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <optional>
 
+#include "engine/shell/depth_output.h"
+#include "engine/shell/interrupts.h"
 #include "engine/shell/picture_output.h"
 #include "engine/shell/progress.h"
 #include "parser/octree_loader.h"
@@ -29,8 +35,8 @@ class ParallelismLimit {
 };
 
 RenderSession::RenderSession(const std::vector<std::string>& argv, const ExtraOptions& extra,
-                             const rad::EnvironmentLookup& environment)
-    : program_(programName(argv)), cmd_(parseRenderCommand(argv, extra, environment)) {}
+                             const rad::EnvironmentLookup& environment, const CancelFlag* cancel)
+    : program_(programName(argv)), cmd_(parseRenderCommand(argv, extra, environment)), cancel_(cancel) {}
 
 RenderSession::~RenderSession() = default;
 
@@ -48,10 +54,28 @@ bool RenderSession::answerInfoRequest() const {
 }
 
 void RenderSession::prepare() {
+  if (!cmd_.files.recover_file.empty()) {
+    SalvageResult salvage = salvagePicture(cmd_.files.recover_file, cmd_.view, cmd_.picture.output_xyz, program_);
+    if (salvage.picture) {
+      // rpict goes on with the old picture's view and resolution.
+      salvaged_ = std::move(salvage.picture);
+      cmd_.view = salvaged_->view;
+      cmd_.picture.x_max_pixels = salvaged_->xres;
+      cmd_.picture.y_max_pixels = salvaged_->yres;
+      cmd_.picture.pixel_aspect = 0;
+    } else if (cmd_.picture.warnings) {
+      // -ro naming a file not there: rpict's "ghost file", a new output.
+      if (cmd_.files.recover_in_place && ::access(cmd_.files.recover_file.c_str(), F_OK) != 0)
+        salvage.warning = "new output file \"" + cmd_.files.recover_file + "\"";
+      std::fprintf(stderr, "%s: warning - %s\n", program_.c_str(), salvage.warning.c_str());
+    }
+  }
   const rad::ViewFrame frame = rad::setupView(cmd_.view);
   const rad::FittedResolution res = rad::fitResolution(
       frame.aspect(), cmd_.picture.pixel_aspect, cmd_.picture.x_max_pixels, cmd_.picture.y_max_pixels);
   pixel_aspect_ = res.pixel_aspect;
+  if (salvaged_ && (res.x_pixels != salvaged_->xres || res.y_pixels != salvaged_->yres))
+    throw rad::FormatError(rad::FileLoc{cmd_.files.recover_file}, "resolution mismatch in recover file");
 
   parser::ParseOptions scene_options;
   scene_options.commands.raypath = cmd_.raypath;
@@ -102,21 +126,90 @@ rad::Header RenderSession::outputHeader() const {
   return h;
 }
 
+namespace {
+
+// -ro: the output goes to the recover file's own name. The old file is
+// renamed aside first (rpict's RFTEMPLATE in the same directory), the new
+// one created exclusively there and made standard output; returns the
+// name the old file now has, to remove once its rows are copied ("" when
+// there was no old file: a new output, as rpict's "ghost file").
+std::string openRecoverOutput(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  std::string aside = (slash == std::string::npos ? std::string() : path.substr(0, slash + 1)) + "rfXXXXXX";
+  const int tmp = ::mkstemp(aside.data());
+  if (tmp < 0) throw rad::IoError(rad::FileLoc{path}, std::string("cannot make a temporary file: ") + std::strerror(errno));
+  ::close(tmp);
+  if (std::rename(path.c_str(), aside.c_str()) != 0) {
+    const int e = errno;
+    std::remove(aside.c_str());
+    if (e != ENOENT) throw rad::IoError(rad::FileLoc{path}, "cannot rename to \"" + aside + "\": " + std::strerror(e));
+    aside.clear();
+  }
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0666);
+  if (fd < 0) {
+    const int e = errno;
+    if (!aside.empty()) std::rename(aside.c_str(), path.c_str());
+    throw rad::IoError(rad::FileLoc{path}, std::string("cannot open output file: ") + std::strerror(e));
+  }
+  std::fflush(stdout);
+  if (::dup2(fd, STDOUT_FILENO) < 0) {
+    const int e = errno;
+    ::close(fd);
+    throw rad::IoError(rad::FileLoc{path}, std::string("cannot make the output standard output: ") + std::strerror(e));
+  }
+  ::close(fd);
+  return aside;
+}
+
+}  // namespace
+
 void RenderSession::writePicture(const RowProducer& produce, int band_rows) {
+  const int start = salvaged_ ? salvaged_->rows : 0;
+  // The z file first: one too short to go on from is refused before the
+  // old picture is touched.
+  std::optional<DepthWriter> depth_out;
+  if (wantsDepth()) depth_out.emplace(cmd_.files.depth_file, setup_.xres, start);
+  std::string old_file;
+  if (cmd_.files.recover_in_place) {
+    old_file = openRecoverOutput(cmd_.files.recover_file);
+    struct stat st {};
+    if (!salvaged_ && !old_file.empty() && ::stat(old_file.c_str(), &st) == 0 && st.st_size > 0) {
+      // Not a picture to go on from: kept, as rpict keeps it, under its new name.
+      if (cmd_.picture.warnings)
+        std::fprintf(stderr, "%s: warning - old \"%s\" kept as \"%s\"\n", program_.c_str(),
+                     cmd_.files.recover_file.c_str(), old_file.c_str());
+      old_file.clear();
+    }
+  } else if (salvaged_) {
+    old_file = cmd_.files.recover_file;
+  }
   rad::ByteOutput out(stdout, "<stdout>");
   ScanlineWriter writer(out, outputHeader(), setup_.xres, setup_.yres, cmd_.picture.output_xyz);
+  if (salvaged_) writer.writeRgbeRows(salvaged_->pixels.data(), start);
+  // The rows are safe in the new output: the old picture can go (rpict
+  // removes it, for -r too).
+  if (!old_file.empty()) std::remove(old_file.c_str());
+  salvaged_.reset();
   ProgressReporter progress(program_, cmd_.picture.report_interval_s, isatty(STDERR_FILENO) != 0);
   progress.start(tracer_->rayCount());
   // Bands of rows: enough work per band for every thread, small enough that
   // scanlines stream out steadily.
   const int band = std::max(1, std::min(setup_.yres, band_rows > 0 ? band_rows : 8 * threads_));
   std::vector<rad::Color> rows(static_cast<size_t>(band) * setup_.xres);
-  for (int row = 0; row < setup_.yres; row += band) {
+  std::vector<float> depth(depth_out ? rows.size() : 0);
+  for (int row = start >= setup_.yres ? start : start / band * band; row < setup_.yres; row += band) {
+    throwIfCancelled(cancel_);
     const int end = std::min(setup_.yres, row + band);
-    produce(row, end, rows.data());
-    writer.writeRows(rows.data(), end - row);
+    produce(row, end, rows.data(), depth_out ? depth.data() : nullptr);
+    // Only the rows not recovered; the z file's first, so that it never
+    // holds fewer rows than the picture.
+    const int first = std::max(row, start);
+    const std::size_t skip = static_cast<std::size_t>(first - row) * setup_.xres;
+    if (depth_out) depth_out->writeRows(depth.data() + skip, end - first);
+    writer.writeRows(rows.data() + skip, end - first);
     progress.update(end, setup_.yres, tracer_->rayCount());
   }
+  if (depth_out) depth_out->close();
   progress.finish(tracer_->rayCount());
   // With -t, what the irradiance cache holds at the end (rpict says nothing
   // of it; bench/ambient_bench.sh reads this line).
@@ -124,7 +217,8 @@ void RenderSession::writePicture(const RowProducer& produce, int band_rows) {
     std::fprintf(stderr, "%s: ambient cache %zu records, %zu bytes\n", program_.c_str(), cache.records, cache.bytes);
 }
 
-int runRenderer(int argc, char** argv, const rad::EnvironmentLookup& environment, const RendererProgram& program) {
+int runRenderer(int argc, char** argv, const rad::EnvironmentLookup& environment, const RendererProgram& program,
+                const CancelFlag* cancel) {
   const std::vector<std::string> args(argv, argv + argc);
   const std::string name = programName(args);
   if (args.size() == 2 && args[1] == "--help") {
@@ -132,11 +226,30 @@ int runRenderer(int argc, char** argv, const rad::EnvironmentLookup& environment
     return 0;
   }
   return rad::runProgram(name, [&] {
-    RenderSession session(args, program.options, environment);
-    if (session.answerInfoRequest()) return 0;
-    if (program.validate) program.validate(session.command());
-    session.prepare();
-    program.render(session);
+    int cancelled = 0;
+    {
+      RenderSession session(args, program.options, environment, cancel);
+      if (session.answerInfoRequest()) return 0;
+      if (const std::string& errors = session.command().files.error_file; !errors.empty()) {
+        // rpict's -e: messages from here on are appended to the file, after
+        // a line naming the process and its command.
+        if (std::freopen(errors.c_str(), "a", stderr) == nullptr) return rad::kExitSystemError;
+        std::fprintf(stderr, "**************\n*** PID %5d: %s\n", static_cast<int>(::getpid()),
+                     rad::formatCommandLine(args).c_str());
+        std::fflush(stderr);
+      }
+      if (program.validate) program.validate(session.command());
+      try {
+        session.prepare();
+        program.render(session);
+      } catch (const RenderCancelled& c) {
+        cancelled = c.reason();
+      }
+    }  // the tracer is gone: its ambient file is synced, whole records
+    if (cancelled != 0) {
+      std::fprintf(stderr, "%s: signal - %s\n", name.c_str(), interruptName(cancelled).c_str());
+      return kExitSignal;
+    }
     return 0;
   });
 }

@@ -5,10 +5,13 @@
 // with rpict's header and progress reports.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/sampling/cancel.h"
 #include "engine/sampling/image_render.h"
+#include "engine/shell/recover.h"
 #include "engine/shell/render_command.h"
 #include "engine/tracer.h"
 #include "parser/scene.h"
@@ -23,30 +26,44 @@ class RenderSession {
   // `environment` is the process environment, which main() reads and passes
   // (rad::environmentLookup(environ)): $VAR words take their values from it,
   // and RAYPATH tells where the scene's inline xform commands find files.
+  // `cancel` (may be null): the flag main()'s signal handler sets (cancel.h).
   RenderSession(const std::vector<std::string>& argv, const ExtraOptions& extra,
-                const rad::EnvironmentLookup& environment);
+                const rad::EnvironmentLookup& environment, const CancelFlag* cancel = nullptr);
   ~RenderSession();
 
   // Prints -defaults or -version when asked for; true if it did (then exit 0).
   bool answerInfoRequest() const;
 
   // View, resolution, scene and tracer. Throws on bad input (scene errors carry
-  // file:line). Nothing has been written when it throws.
+  // file:line). Nothing has been written when it throws. With -r/-ro, the
+  // old picture is read here and its view and resolution replace the
+  // command's (as rpict takes them from it).
   void prepare();
 
   const RenderCommand& command() const { return cmd_; }
   const ImageSetup& image() const { return setup_; }
   const Tracer& tracer() const { return *tracer_; }
   int threads() const { return threads_; }
+  const CancelFlag* cancel() const { return cancel_; }
+  // -z given: the producer must fill the depth rows.
+  bool wantsDepth() const { return !cmd_.files.depth_file.empty(); }
   // The picture header (rpict's lines) this session writes.
   rad::Header outputHeader() const;
 
-  // Computes rows [begin, end) of the picture into `out` (xres per row).
-  using RowProducer = std::function<void(int row_begin, int row_end, rad::Color* out)>;
+  // Computes rows [begin, end) of the picture into `out` (xres per row), and
+  // their -z values into `depth` unless it is null.
+  using RowProducer = std::function<void(int row_begin, int row_end, rad::Color* out, float* depth)>;
   // Writes the header and then the rows, band by band as `produce` makes them,
-  // with progress reports; stdout is flushed after every band. `band_rows`
-  // > 0 fixes the band (tpict's tiles need bands that do not depend on the
-  // thread count); 0: a few rows per thread.
+  // with progress reports; stdout is flushed after every band, and the -z
+  // file's rows are written before the picture's. `band_rows` > 0 fixes the
+  // band (tpict's tiles need bands that do not depend on the thread count);
+  // 0: a few rows per thread. With -r/-ro the recovered scanlines come
+  // first, and the bands start at the one holding the first missing row
+  // (its earlier rows are computed again but not written), so that every
+  // band is the one an uninterrupted run computes. Throws RenderCancelled
+  // between bands once the flag is set. -ro writes to the recover file's
+  // name: the old file is renamed aside until its rows are copied, as
+  // rpict does; -r writes to stdout and removes the old file once copied.
   void writePicture(const RowProducer& produce, int band_rows = 0);
 
  private:
@@ -59,6 +76,8 @@ class RenderSession {
   double pixel_aspect_ = 1.0;
   int threads_ = 1;
   std::unique_ptr<class ParallelismLimit> limit_;
+  const CancelFlag* cancel_ = nullptr;
+  std::optional<SalvagedPicture> salvaged_;  // -r / -ro
 };
 
 // What a renderer program adds to the shared shell: its --help text, its own
@@ -78,6 +97,11 @@ struct RendererProgram {
 // through rad::runProgram, which turns exceptions into "program: message"
 // and an exit status (1 for bad input, 2 for system and internal errors).
 // `environment` is the process's, which main() reads (library code does not).
-int runRenderer(int argc, char** argv, const rad::EnvironmentLookup& environment, const RendererProgram& program);
+// `cancel`: the flag the program's signal handler sets (interrupts.h);
+// a cancelled render reports "program: signal - Interrupt" and exits 3.
+// -e: from the parsed command line on, messages are appended to that file
+// (after rpict's "*** PID" line).
+int runRenderer(int argc, char** argv, const rad::EnvironmentLookup& environment, const RendererProgram& program,
+                const CancelFlag* cancel = nullptr);
 
 }  // namespace engine
