@@ -67,6 +67,18 @@ rad::OptionEntry ambientList(const std::string& name, bool include, bool from_fi
   return e;  // not listed by -defaults, as in rpict
 }
 
+// A file-name option with no -defaults line (rpict lists none of -z -e -r -ro).
+rad::OptionEntry fileOption(const std::string& name, std::function<void(const std::string&)> set) {
+  rad::OptionEntry e;
+  e.name = name;
+  e.apply = [set](std::span<const std::string> words) {
+    if (words.size() < 2) return -1;
+    set(words[1]);
+    return 1;
+  };
+  return e;
+}
+
 }  // namespace
 
 bool validOutputSpec(const std::string& spec) {
@@ -152,6 +164,11 @@ RenderCommand parseRenderCommand(const std::vector<std::string>& argv, const Ext
   // A frame sequence and its files: not in rpict's -defaults listing.
   p.addInt("-S", &pic.sequence_start, "frame sequence start").defaults = {};
   p.addString("-o", &cmd.output_spec, "");
+  SideFiles& files = cmd.files;
+  p.add(fileOption("-z", [&files](const std::string& f) { files.depth_file = f; }));
+  p.add(fileOption("-e", [&files](const std::string& f) { files.error_file = f; }));
+  p.add(fileOption("-r", [&files](const std::string& f) { files.recover_file = f, files.recover_in_place = false; }));
+  p.add(fileOption("-ro", [&files](const std::string& f) { files.recover_file = f, files.recover_in_place = true; }));
   if (extra) extra(p);
 
   if (environment) cmd.raypath = environment("RAYPATH").value_or(cmd.raypath);
