@@ -171,7 +171,7 @@ rad::Color AmbientCalculator::fallback() const {
 }
 
 rad::Color AmbientCalculator::ambient(const AmbientQuery& q, Sampler& sampler, AmbientTraceFn trace,
-                                      double* variance) const {
+                                      double* variance, const LeakTestFn* leak_test) const {
   if (variance) *variance = 0.0;
   if (options_.ambient_divisions <= 0 || q.ambient_depth >= options_.ambient_bounces || q.excluded)
     return fallback();
@@ -210,10 +210,11 @@ rad::Color AmbientCalculator::ambient(const AmbientQuery& q, Sampler& sampler, A
   TaskRecords* const task = options_.ambient_ordered_fill ? current_task_.local() : nullptr;
   rad::Color sum;
   double wsum =
-      cache_->interpolate(q.point_world, side_normal, q.shading_normal_world, q.ambient_depth, q.ray_weight, sum);
+      cache_->interpolate(q.point_world, side_normal, q.shading_normal_world, q.ambient_depth, q.ray_weight, sum,
+                          leak_test);
   if (task && task->cache)
     wsum += task->cache->interpolate(q.point_world, side_normal, q.shading_normal_world, q.ambient_depth,
-                                     q.ray_weight, sum);
+                                     q.ray_weight, sum, leak_test);
   if (wsum > kTiny) return sum * static_cast<float>(1.0 / wsum);
 
   // A new value: its divisions follow W = 0.5^depth, the assumed average
@@ -234,6 +235,7 @@ rad::Color AmbientCalculator::ambient(const AmbientQuery& q, Sampler& sampler, A
   rec.radius_world = {static_cast<float>(h.radius_world[0]), static_cast<float>(h.radius_world[1])};
   rec.position_gradient = {static_cast<float>(h.position_gradient[0]), static_cast<float>(h.position_gradient[1])};
   rec.direction_gradient = {static_cast<float>(h.direction_gradient[0]), static_cast<float>(h.direction_gradient[1])};
+  rec.corral = h.corral;
   rec.value = h.value;
   if (!frozen_.load(std::memory_order_relaxed)) {
     if (!task) {

@@ -16,13 +16,12 @@
 #include <memory>
 #include <mutex>
 #include <string>
-#include <type_traits>
-#include <utility>
 #include <vector>
 
 #include <tbb/enumerable_thread_specific.h>
 
 #include "engine/ambient/ambient_cache.h"
+#include "engine/function_view.h"
 #include "engine/ray.h"
 #include "engine/render_options.h"
 #include "engine/sampler.h"
@@ -73,38 +72,8 @@ struct AmbientSampleResult {
   bool traced = false;           // false when rayorigin() refused the ray (-lw, -lr, roulette)
 };
 
-// A non-owning reference to the tracer's sample callback: one indirect call
-// per ambient sample ray, no allocation, no virtual dispatch. The callable
-// must outlive the ambient() call it is passed to (a lambda argument does).
-class AmbientTraceFn {
-  using Plain = AmbientSampleResult (*)(const AmbientSampleRay&);
-
- public:
-  template <class F>
-    requires(!std::is_same_v<std::remove_cvref_t<F>, AmbientTraceFn> &&
-             std::is_invocable_r_v<AmbientSampleResult, F&, const AmbientSampleRay&>)
-  AmbientTraceFn(F&& f) {  // NOLINT: implicit on purpose, so lambdas pass directly
-    using T = std::remove_reference_t<F>;
-    if constexpr (std::is_function_v<T> || std::is_pointer_v<std::remove_cv_t<T>>) {
-      context_.function = f;
-      call_ = [](Context c, const AmbientSampleRay& ray) { return c.function(ray); };
-    } else {
-      context_.object = const_cast<void*>(static_cast<const void*>(std::addressof(f)));
-      call_ = [](Context c, const AmbientSampleRay& ray) -> AmbientSampleResult {
-        return (*static_cast<T*>(c.object))(ray);
-      };
-    }
-  }
-  AmbientSampleResult operator()(const AmbientSampleRay& ray) const { return call_(context_, ray); }
-
- private:
-  union Context {
-    void* object;
-    Plain function;
-  };
-  Context context_{};
-  AmbientSampleResult (*call_)(Context, const AmbientSampleRay&) = nullptr;
-};
+// The tracer's sample callback: one indirect call per ambient sample ray.
+using AmbientTraceFn = FunctionView<AmbientSampleResult(const AmbientSampleRay&)>;
 
 // Radiance's AVGREFL: the reflectance assumed for cached values' weights.
 inline constexpr double kAverageReflectance = 0.5;
@@ -129,8 +98,10 @@ class AmbientCalculator {
   // `variance`, when given, gets the variance of the result's brightness as
   // a Monte Carlo estimate: the hemisphere's at -aa 0, 0 for cached values
   // and the -av fallback (their errors do not change from pixel to pixel).
-  rad::Color ambient(const AmbientQuery& query, Sampler& sampler, AmbientTraceFn trace,
-                     double* variance = nullptr) const;
+  // `leak_test`, when given, is the tracer's wall test for records that
+  // flagged a nearby occluder (Radiance's leak guard, ambientLeaks()).
+  rad::Color ambient(const AmbientQuery& query, Sampler& sampler, AmbientTraceFn trace, double* variance = nullptr,
+                     const LeakTestFn* leak_test = nullptr) const;
 
   // Runs task(0) .. task(count - 1) on the threads, so that the cache fills
   // in an order fixed by the task numbers alone (with -ao on and a cache;

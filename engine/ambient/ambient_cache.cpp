@@ -91,6 +91,35 @@ bool extrapolateAmbient(const AmbientRecord& rec, const Vec3& p_world, const Vec
   return usable;
 }
 
+bool ambientLeaks(const AmbientRecord& rec, const Vec3& p_world, const Vec3& p_normal, LeakTestFn wall_between) {
+  const Vec3 from_record = p_world - rec.position();
+  double azimuth = std::atan2(from_record.dot(rec.v_axis.cast<double>()), from_record.dot(rec.u_axis.cast<double>()));
+  if (azimuth < 0) azimuth += 2.0 * kPi;
+  const int sector = std::min(31, static_cast<int>(azimuth * (16.0 / kPi)));
+  if (!((rec.corral >> sector) & 1u)) return false;
+  // The test ray leaves P towards the point above the record (along its
+  // normal) that P sees 20° above its own tangent plane: high enough to
+  // pass over small local geometry, low enough to meet the wall flagged.
+  constexpr double kCos70Squared = 0.1169778;
+  const Vec3 to_record = -from_record, n = rec.normal.cast<double>();
+  const double normdot = n.dot(p_normal), ndotd = to_record.dot(p_normal), nadotd = to_record.dot(n);
+  const double a = normdot * normdot - kCos70Squared;
+  const double half_b = normdot * ndotd - nadotd * kCos70Squared;
+  const double c = ndotd * ndotd - to_record.squaredNorm() * kCos70Squared;
+  // Both roots are needed; a degenerate equation counts as a leak, as in
+  // Radiance (rare: P's normal at 70° to the record's).
+  if (std::abs(a) <= kTiny) return true;
+  const double disc = half_b * half_b - a * c;
+  if (disc <= kTiny * kTiny) return true;
+  const double root = std::sqrt(disc);
+  const double far_t = a > 0 ? (-half_b + root) / a : (-half_b - root) / a;  // the larger root
+  if (far_t <= kTiny) return false;
+  Vec3 dir = to_record + far_t * n;
+  const double length = dir.norm();
+  dir /= length;
+  return wall_between(p_world, dir, length);
+}
+
 // A node's records live in chunks: small append-only arrays, newest chunk
 // first. Each slot keeps the fields of the cheap first tests (position, the
 // squared reach aa*r1, level and weight) and a pointer to the full record
@@ -156,6 +185,7 @@ struct LookupContext {
   double max_angle;
   double accuracy;
   double min_radius;
+  const LeakTestFn* leak_test;
 };
 
 namespace {
@@ -298,13 +328,14 @@ void AmbientCache::insert(const AmbientRecord& record) {
 }
 
 double AmbientCache::interpolate(const Vec3& p_world, const Vec3& side_normal, const Vec3& shading_normal,
-                                 int ambient_depth, double ray_weight, rad::Color& sum) const {
+                                 int ambient_depth, double ray_weight, rad::Color& sum,
+                                 const LeakTestFn* leak_test) const {
   // Angle limit: 10 degrees plus -aa radians, widened towards 90 degrees for
   // light rays, whose errors matter less (sumambient's weight^0.13 rule).
   double max_angle = 10.0 * kPi / 180.0 + accuracy_;
   if (ray_weight < 0.6) max_angle = (max_angle - kPi / 2) * std::pow(ray_weight, 0.13) + kPi / 2;
   const LookupContext ctx{p_world,  side_normal, shading_normal,    ambient_depth,
-                          ray_weight, max_angle, accuracy_, min_radius_world_};
+                          ray_weight, max_angle, accuracy_, min_radius_world_, leak_test};
   // The path of nodes holding P, root first; outside the cube, the nearest
   // cell (comparisons clamp), where the copies of any record reaching P are.
   std::array<const Node*, kMaxDepth + 1> path;
@@ -371,11 +402,13 @@ double AmbientCache::sumNode(const Node& node, const LookupContext& ctx, rad::Co
       double t = above / r.radius_world[0];
       double delta_t2 = t * t;
       if (delta_t2 >= aa2) continue;
-      t = offset.dot(r.u_axis.cast<double>()) / r.radius_world[0];
+      const double du = offset.dot(r.u_axis.cast<double>()), dv = offset.dot(r.v_axis.cast<double>());
+      t = du / r.radius_world[0];
       delta_t2 += t * t;
-      t = offset.dot(r.v_axis.cast<double>()) / r.radius_world[1];
+      t = dv / r.radius_world[1];
       delta_t2 += t * t;
       if (delta_t2 >= aa2) continue;
+      if (r.corral && ctx.leak_test && ambientLeaks(r, ctx.p, ctx.side_normal, *ctx.leak_test)) continue;
       rad::Color value;
       if (!extrapolateAmbient(r, ctx.p, ctx.shading_normal, value)) continue;
       const double w = (1.0 - std::sqrt(delta_r2) / ctx.max_angle) * (1.0 - std::sqrt(delta_t2) / ctx.accuracy);

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "engine/function_view.h"
 #include "engine/ray.h"
 #include "rad/color.h"
 
@@ -36,7 +37,7 @@ struct AmbientRecord {
   std::array<float, 2> radius_world{};          // r0 <= r1, along u and v
   std::array<float, 2> position_gradient{};     // relative, per world unit along u, v
   std::array<float, 2> direction_gradient{};    // relative, per radian about v, u
-  std::uint32_t corral = 0;      // light-leak direction flags (kept, not used yet)
+  std::uint32_t corral = 0;      // light-leak direction flags (HemisphereResult::corral)
   rad::Color value;              // irradiance / π, W/sr/m^2
 
   // Decoded from the codes by finishAxes().
@@ -55,6 +56,17 @@ struct AmbientRecord {
 // false when clamped at the bottom (the record is then not to be used).
 bool extrapolateAmbient(const AmbientRecord& record, const Vec3& p_world, const Vec3& n_world, rad::Color& out);
 
+// The tracer's wall test for the leak guard: whether any surface lies on
+// origin + t × unit_dir for 0 < t < length.
+using LeakTestFn = FunctionView<bool(const Vec3& origin, const Vec3& unit_dir, double length)>;
+
+// Radiance's plugaleak(): whether a record that flagged an occluder in the
+// azimuth of `p_world` (seen from the record, in its u/v frame) must not be
+// used there, because a ray from P aimed 20° above the record's tangent
+// plane over the record hits a wall. `p_normal` is P's unperturbed normal
+// (either orientation).
+bool ambientLeaks(const AmbientRecord& record, const Vec3& p_world, const Vec3& p_normal, LeakTestFn wall_between);
+
 class AmbientCache {
  public:
   // `accuracy` (-aa > 0) and `min_radius_world` shape the tree and the tests.
@@ -70,8 +82,10 @@ class AmbientCache {
   // record to `sum` and returns Σ w_i. `side_normal` is the unperturbed
   // normal on the sampled side, `shading_normal` the perturbed one.
   // Thread-safe against concurrent inserts.
+  // `leak_test`, when given, guards records that flagged an occluder
+  // (ambientLeaks); without it they are used as if none was seen.
   double interpolate(const Vec3& p_world, const Vec3& side_normal, const Vec3& shading_normal, int ambient_depth,
-                     double ray_weight, rad::Color& sum) const;
+                     double ray_weight, rad::Color& sum, const LeakTestFn* leak_test = nullptr) const;
 
   std::size_t size() const { return records_.load(std::memory_order_relaxed); }
   std::size_t memoryBytes() const;

@@ -16,6 +16,7 @@ struct Cell {
   Vec3 hit_world = Vec3::Zero();  // first sample's hit point (far hits clipped)
   rad::Color radiance;            // mean radiance of the cell's samples
   int samples = 0;
+  double inv_distance = 0.0;        // 1 / the nearest of the cell's sample distances
   double brightness_squares = 0.0;  // Σ brightness² of the cell's samples
 };
 
@@ -60,6 +61,7 @@ class Hemisphere {
     if (!r.traced || !(r.distance_world > kTiny)) return false;
     Cell& c = cell(i, j);
     c.samples = k + 1;
+    if (k == 0 || r.distance_world * c.inv_distance < 1.0) c.inv_distance = 1.0 / r.distance_world;
     const double bs = rad::brightness(r.radiance);
     c.brightness_squares = (k == 0 ? 0.0 : c.brightness_squares) + bs * bs;
     if (k == 0) {
@@ -201,10 +203,15 @@ void meshDerivatives(const Hemisphere& h, const std::vector<double>& value, cons
   const int n = h.n();
   const auto& cells = h.cells();
   auto idx = [n](int i, int j) { return i * n + j; };
-  // Triangle value: the mean of its vertices. (Radiance takes the farthest
-  // vertex's, which guards its Hessian against occluders but inflates a
-  // smooth trend by the outward shift of the values.)
-  auto triangle = [&](int a, int b, int c) { return (value[a] + value[b] + value[c]) * (1.0 / 3.0); };
+  // Triangle value: its farthest vertex's (the one whose nearest sample is
+  // farthest), as Radiance's back_ambval: a near occluder at one vertex
+  // then does not pull the triangle's value, which keeps the Hessian from
+  // shrinking radii for what is only a corner of the hemisphere.
+  auto triangle = [&](int a, int b, int c) {
+    const double da = cells[a].inv_distance, db = cells[b].inv_distance, dc = cells[c].inv_distance;
+    if (da <= db) return da <= dc ? value[a] : value[c];
+    return db <= dc ? value[b] : value[c];
+  };
   Vec3 grad = Vec3::Zero();  // Σ weight × ∇(edge term)
   Sym2 hess;                 // Σ weight × H(edge term)
   double area = 0.0;         // Σ of the triangles' signed form factors × 2π, for the orientation
@@ -266,6 +273,46 @@ bool hessianRadii(const Sym2& hs, double radius[2], Vec2& axis) {
   const double len = std::hypot(ax, ay);
   axis = Vec2(ax / len, ay / len);
   return true;
+}
+
+
+// Radiance's leak guard (ambcomp.c's corral): the azimuths in which a sample
+// on the hemisphere's rim hit something inside the record's reuse ellipse
+// (radii r0, r1 scaled by -aa). A lookup from across such an occluder
+// checks for a wall between itself and the record (AmbientCache). Nothing
+// is flagged for coarse hemispheres, under a ceiling lower than the reach
+// (every direction would be flagged) or when the hemisphere is nearly closed.
+std::uint32_t corralFlags(const Hemisphere& h, const Vec3& origin, const Vec3& u, const Vec3& v, double r0,
+                          double r1, double accuracy, double min_radius) {
+  const int n = h.n();
+  if (n < 8) return 0;
+  const double max_inv_d = 1.0 / (min_radius * accuracy + 0.001);
+  const double ang_res = 0.5 * kPi / n;
+  const double ang_step = ang_res / (static_cast<int>(16.0 / kPi * ang_res) + 1.01);
+  const auto& cells = h.cells();
+  // Mean inverse distance straight overhead (the middle half of the grid,
+  // normalised as Radiance does, by a quarter of all cells).
+  double overhead = 0.0;
+  for (int i = n / 4; i < n * 3 / 4; ++i)
+    for (int j = n / 4; j < n * 3 / 4; ++j) overhead += cells[i * n + j].inv_distance;
+  overhead *= 4.0 / (double(n) * n);
+  if (overhead * r0 >= 1.0 || overhead >= max_inv_d) return 0;
+  std::uint32_t flags = 0;
+  for (int i = 0; i < n; ++i) {
+    const int step = i == 0 || i == n - 1 ? 1 : n - 1;  // the rim: first and last rows whole, else both ends
+    for (int j = 0; j < n; j += step) {
+      const Cell& c = cells[i * n + j];
+      if (c.inv_distance <= kTiny || c.inv_distance >= max_inv_d) continue;  // too far or too near
+      const Vec3 d = c.hit_world - origin;
+      const double du = d.dot(u), dv = d.dot(v);
+      // Outside the reuse ellipse: (du/ρ0)² + (dv/ρ1)² >= distance², ρ = 1/r.
+      if ((r0 * r0 * du * du + r1 * r1 * dv * dv) * c.inv_distance * c.inv_distance <= du * du + dv * dv) continue;
+      const double angle = std::atan2(dv, du);
+      for (double a = angle - ang_res; a <= angle + ang_res; a += ang_step)
+        flags |= std::uint32_t{1} << static_cast<int>(16.0 / kPi * (a + (a < 0 ? 2.0 * kPi : 0.0)));
+    }
+  }
+  return flags;
 }
 
 }  // namespace
@@ -441,6 +488,7 @@ HemisphereResult sampleHemisphere(const HemisphereSettings& s, const AmbientQuer
     pg[0] *= k;
     pg[1] *= k;
   }
+  if (gradients) result.corral = corralFlags(h, origin, u, v, r0 * s.accuracy, r1 * s.accuracy, s.accuracy, s.min_radius_world);
   result.radius_world[0] = r0;
   result.radius_world[1] = r1;
   result.position_gradient[0] = pg[0];

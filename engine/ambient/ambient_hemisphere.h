@@ -6,8 +6,10 @@
 // Radii and axes come from the eigenvalues of the Hessian of the relative
 // irradiance, as Radiance 5 does; the Hessian and the position gradient are
 // exact derivatives of the form factors of the triangulated sample hit
-// points (Radiance's mesh, each triangle carrying the mean of its vertices'
-// values), and the rotational gradient is Ward & Heckbert's.
+// points (Radiance's mesh, each triangle carrying its farthest vertex's
+// value), and the rotational gradient is Ward & Heckbert's. The record's
+// corral flags the directions of occluders inside its reach (the leak
+// guard, ambientLeaks() in ambient_cache.h).
 #include <cstdint>
 #include <vector>
 
@@ -38,6 +40,10 @@ struct HemisphereResult {
   double radius_world[2] = {0, 0};
   double position_gradient[2] = {0, 0};   // relative change per world unit along u, v
   double direction_gradient[2] = {0, 0};  // relative change per radian of normal tilt
+  // Radiance's corral: bit k set when an occluder closer than the record's
+  // reach was seen at azimuth [k, k+1) × π/16 from u_axis towards v_axis
+  // (a wall the record might leak light through). 0 when not judged.
+  std::uint32_t corral = 0;
 };
 
 // Samples the hemisphere around `side_sign` × query.surface_normal_world.

@@ -221,6 +221,113 @@ TEST(Ambient, RadiiFollowTheCurvatureOfTheIrradiance) {
   EXPECT_GT(std::abs(mid.u_axis.x()), 0.9);  // short axis across the corridor
 }
 
+// A floor under a far ceiling with a curb (a wall of height `curb_height`)
+// along x = `curb_x`: radiance 1 everywhere, so the irradiance is flat and
+// the records get the largest radius, but rim samples towards +x meet the
+// curb inside the record's reach.
+auto curbedFloor(double curb_x, double curb_height) {
+  return [=](const AmbientSampleRay& r) {
+    const Vec3& o = r.ray.origin_world;
+    const Vec3& d = r.ray.dir_world;
+    double t = (100.0 - o.z()) / d.z();
+    if (d.x() != 0.0) {
+      const double tc = (curb_x - o.x()) / d.x();
+      if (tc > 0 && tc < t && o.z() + tc * d.z() < curb_height) t = tc;
+    }
+    return AmbientSampleResult{rad::Color(1, 1, 1), t, true};
+  };
+}
+
+RenderOptions curbOptions() {
+  RenderOptions o = options(0.2);
+  o.ambient_resolution = 100;  // minarad 0.1, maxarad 2: a reach of 0.4 at -aa 0.2
+  return o;
+}
+
+TEST(AmbientLeak, CorralFlagsTheAzimuthsOfANearOccluderOnly) {
+  const AmbientCalculator open(curbOptions(), kSceneSize, kSceneMin), curbed(curbOptions(), kSceneSize, kSceneMin);
+  Sampler s1(7, 8), s2(7, 8);
+  open.ambient(floorQuery(), s1, curbedFloor(1e6, 0.1));
+  curbed.ambient(floorQuery(), s2, curbedFloor(0.2, 0.1));
+  ASSERT_EQ(open.cacheSize(), 1u);
+  ASSERT_EQ(curbed.cacheSize(), 1u);
+  EXPECT_EQ(open.records()[0].corral, 0u);
+  const AmbientRecord rec = curbed.records()[0];
+  ASSERT_NE(rec.corral, 0u);
+  // Every flagged sector lies within the curb's half-plane seen from the
+  // record (azimuths of +x ± 90°, plus the sectors' half-width of slack).
+  const double curb_azimuth = std::atan2(rec.v_axis.x(), rec.u_axis.x());
+  for (int k = 0; k < 32; ++k) {
+    if (!((rec.corral >> k) & 1u)) continue;
+    const double mid = (k + 0.5) * std::numbers::pi / 16;
+    const double off = std::abs(std::remainder(mid - curb_azimuth, 2 * std::numbers::pi));
+    EXPECT_LT(off, std::numbers::pi / 2 + std::numbers::pi / 16) << "sector " << k;
+  }
+  // The sector straight towards the curb is flagged.
+  double toward = curb_azimuth < 0 ? curb_azimuth + 2 * std::numbers::pi : curb_azimuth;
+  EXPECT_TRUE((rec.corral >> static_cast<int>(toward * 16 / std::numbers::pi)) & 1u);
+}
+
+TEST(AmbientLeak, TheTestRayRisesTwentyDegreesOverTheRecord) {
+  AmbientRecord rec;
+  rec.setAxes(Vec3(0, 0, 1), Vec3(1, 0, 0));
+  rec.corral = 1u;  // sector 0 only: azimuths [0, π/16) from +x
+  int calls = 0;
+  Vec3 seen_dir = Vec3::Zero();
+  double seen_length = 0;
+  auto wall = [&](const Vec3& origin, const Vec3& dir, double length) {
+    ++calls;
+    seen_dir = dir;
+    seen_length = length;
+    EXPECT_NEAR((origin - Vec3(0.3, 0.01, 0)).norm(), 0.0, 1e-12);
+    return true;
+  };
+  EXPECT_TRUE(ambientLeaks(rec, Vec3(0.3, 0.01, 0), Vec3(0, 0, 1), wall));
+  ASSERT_EQ(calls, 1);
+  EXPECT_NEAR(seen_dir.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(seen_dir.z(), std::sin(20.0 * std::numbers::pi / 180), 1e-6);  // 20° above P's plane
+  const Vec3 end = Vec3(0.3, 0.01, 0) + seen_length * seen_dir;
+  EXPECT_NEAR(end.x(), 0.0, 1e-9);  // ends straight above the record
+  EXPECT_NEAR(end.y(), 0.0, 1e-9);
+  // The normal's orientation does not matter (Radiance passes the raw one).
+  EXPECT_TRUE(ambientLeaks(rec, Vec3(0.3, 0.01, 0), Vec3(0, 0, -1), wall));
+  EXPECT_EQ(calls, 2);
+  // No wall: usable. Another azimuth (not flagged): not even tested.
+  EXPECT_FALSE(ambientLeaks(rec, Vec3(0.3, 0.01, 0), Vec3(0, 0, 1), [](const Vec3&, const Vec3&, double) {
+    return false;
+  }));
+  EXPECT_FALSE(ambientLeaks(rec, Vec3(-0.3, 0.01, 0), Vec3(0, 0, 1), wall));
+  EXPECT_EQ(calls, 2);
+}
+
+TEST(AmbientLeak, ARecordIsNotUsedAcrossTheWallItFlagged) {
+  const auto env = curbedFloor(0.12, 0.1);
+  // The wall test of the same curb: does origin + t dir, 0 < t < length, cross it below its top?
+  const auto curb = [](const Vec3& o, const Vec3& d, double length) {
+    if (d.x() == 0.0) return false;
+    const double t = (0.12 - o.x()) / d.x();
+    return t > 0 && t < length && o.z() + t * d.z() < 0.1;
+  };
+  const LeakTestFn leak_test(curb);
+  const Vec3 across(0.18, 0, 0), near_side(-0.05, 0, 0);
+  for (const bool guarded : {false, true}) {
+    const AmbientCalculator calc(curbOptions(), kSceneSize, kSceneMin);
+    Sampler s(9, 10);
+    const LeakTestFn* test = guarded ? &leak_test : nullptr;
+    calc.ambient(floorQuery(), s, env, nullptr, test);
+    ASSERT_EQ(calc.cacheSize(), 1u);
+    ASSERT_NE(calc.records()[0].corral, 0u);
+    const AmbientRecord& rec = calc.records()[0];
+    const double du = across.dot(rec.u_axis.cast<double>()) / rec.radius_world[0];
+    const double dv = across.dot(rec.v_axis.cast<double>()) / rec.radius_world[1];
+    ASSERT_LT(du * du + dv * dv, 0.2 * 0.2) << rec.radius_world[0] << " " << rec.radius_world[1];  // within reach
+    calc.ambient(floorQuery(near_side), s, env, nullptr, test);
+    EXPECT_EQ(calc.cacheSize(), 1u) << "same side of the curb: reused";
+    calc.ambient(floorQuery(across), s, env, nullptr, test);
+    EXPECT_EQ(calc.cacheSize(), guarded ? 2u : 1u) << (guarded ? "guarded" : "unguarded");
+  }
+}
+
 TEST(Ambient, PositionGradientFollowsALinearField) {
   // Ceiling radiance a + b·x at height h: the floor's E/π is exactly a + b·x.
   const double h = 0.5, a = 1.0, b = 0.4;

@@ -464,7 +464,13 @@ rad::Color RayEngine::ambient(const rad::Color& coef, const SurfaceHit& hit, con
   // them: only the top one of a path counts.
   const bool wants_noise = noise_sink && path.ambient_depth == 0;
   double variance = 0.0;
-  const rad::Color value = ambient_->ambient(q, sampler, trace_sample, wants_noise ? &variance : nullptr);
+  // The leak guard's wall test: any surface at all, as Radiance's localhit.
+  const auto wall_between = [&](const Vec3& origin, const Vec3& dir, double length) {
+    return intersect_(Ray{origin, dir, 0.0, length}).has_value();
+  };
+  const LeakTestFn leak_test(wall_between);
+  const rad::Color value =
+      ambient_->ambient(q, sampler, trace_sample, wants_noise ? &variance : nullptr, &leak_test);
   if (wants_noise && variance > 0.0) {
     const double scale = path.weight * rad::brightness(coef);
     *noise_sink += scale * scale * variance;
