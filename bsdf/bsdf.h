@@ -7,18 +7,19 @@
 // solid angle of the patches a direction falls in, the directional-
 // hemispherical scattering, and sampling a distribution.
 //
+// Each distribution is a Klems matrix or a tensor tree (component.h).
 // Directions are in the BSDF's frame (+z the front normal). Values are grey
-// (CIE Y): colour matrices (CIE-X, CIE-Z) are not read.
-#include <optional>
+// (CIE Y): colour data (CIE-X, CIE-Z, CIE-u, CIE-v) is not read.
+#include <memory>
 #include <string>
 
-#include "bsdf/klems.h"
+#include "bsdf/component.h"
 
 namespace bsdf {
 
 struct Bsdf {
   std::string name;  // the file's name without its folder's path and suffix (Radiance's SDclipName)
-  std::optional<KlemsMatrix> rf, rb, tf, tb;
+  std::unique_ptr<Component> rf, rb, tf, tb;
   // The Lambertian parts (hemispherical, 0..1) of front and back reflection
   // and of transmission from the front and from the back.
   double lamb_rf = 0, lamb_rb = 0, lamb_tf = 0, lamb_tb = 0;
@@ -26,13 +27,11 @@ struct Bsdf {
   bool transmits() const { return tf || tb; }
   // The transmission distribution for light arriving on the side of `v`
   // (Radiance takes the other one when that side has none).
-  const KlemsMatrix* transmissionFrom(const Dir& v) const {
-    if (v[2] > 0) return tf ? &*tf : tb ? &*tb : nullptr;
-    return tb ? &*tb : tf ? &*tf : nullptr;
+  const Component* transmissionFrom(const Dir& v) const {
+    if (v[2] > 0) return tf ? tf.get() : tb.get();
+    return tb ? tb.get() : tf.get();
   }
-  const KlemsMatrix* reflectionOn(const Dir& v) const {
-    return v[2] > 0 ? (rf ? &*rf : nullptr) : (rb ? &*rb : nullptr);
-  }
+  const Component* reflectionOn(const Dir& v) const { return v[2] > 0 ? rf.get() : rb.get(); }
 
   // SDevalBSDF(): the BSDF (1/sr) for incident `in` and scattered `out`,
   // the Lambertian part included.

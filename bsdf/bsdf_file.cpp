@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "bsdf/klems.h"
+#include "bsdf/tensor_tree.h"
 #include "rad/byte_io.h"
 #include "rad/error.h"
 
@@ -141,6 +143,89 @@ std::vector<float> scatteringData(const Reader& r, const pugi::xml_node& block, 
   return values;
 }
 
+// SDloadMtx(): the visible-light Klems matrices.
+void readMatrices(const Reader& r, const pugi::xml_node& layer, const pugi::xml_node& definition,
+                  const std::string& structure, Bsdf& out) {
+  bool rows = false;
+  if (same(structure.c_str(), "Rows"))
+    rows = true;
+  else if (!same(structure.c_str(), "Columns"))
+    r.fail("unsupported IncidentDataStructure '" + structure + "'", definition);
+
+  std::vector<AngleBasis> bases = standardBases();
+  for (const pugi::xml_node b : definition.children("AngleBasis")) readBasis(r, b, bases);
+
+  bool any = false;
+  for (const pugi::xml_node data : layer.children("WavelengthData")) {
+    // Only visible light, as grey (Radiance's CIE-X and CIE-Z chroma are not read).
+    if (!same(textOf(data, "Wavelength").c_str(), "Visible")) continue;
+    for (const pugi::xml_node block : data.children("WavelengthDataBlock")) {
+      const std::string direction = textOf(block, "WavelengthDataDirection");
+      std::unique_ptr<Component>* slot = nullptr;
+      Distribution d{};
+      // WINDOW's front is Radiance's back.
+      if (same(direction.c_str(), "Transmission Front"))
+        slot = &out.tb, d = Distribution::back_transmission;
+      else if (same(direction.c_str(), "Transmission Back"))
+        slot = &out.tf, d = Distribution::front_transmission;
+      else if (same(direction.c_str(), "Reflection Front"))
+        slot = &out.rb, d = Distribution::back_reflection;
+      else if (same(direction.c_str(), "Reflection Back"))
+        slot = &out.rf, d = Distribution::front_reflection;
+      else
+        r.fail("unknown WavelengthDataDirection '" + direction + "'", block);
+      const AngleBasis& incident = basisNamed(r, bases, block, "ColumnAngleBasis");
+      const AngleBasis& outgoing = basisNamed(r, bases, block, "RowAngleBasis");
+      std::vector<float> values = scatteringData(r, block, incident.count, outgoing.count, rows);
+      *slot = std::make_unique<KlemsMatrix>(d, incident, outgoing, std::move(values));
+      any = true;
+    }
+  }
+  if (!any) r.fail("no visible-light BSDF matrix (WavelengthData 'Visible')", layer);
+}
+
+// SDloadTre(): the Y trees of a tensor-tree file over the Shirley-Chiu
+// square (colour trees, CIE-u and CIE-v, not read); a direction given
+// twice keeps the last, unknown directions are passed over as Radiance
+// passes them.
+bool readTrees(const Reader& r, const pugi::xml_node& layer, int ndim, Bsdf& out) {
+  bool any = false;
+  for (const pugi::xml_node data : layer.children("WavelengthData")) {
+    if (!same(textOf(data, "Wavelength").c_str(), "Visible")) continue;
+    for (const pugi::xml_node block : data.children("WavelengthDataBlock")) {
+      const std::string direction = textOf(block, "WavelengthDataDirection");
+      std::unique_ptr<Component>* slot = nullptr;
+      Distribution d{};
+      // WINDOW's front is Radiance's back.
+      if (same(direction.c_str(), "Transmission Front"))
+        slot = &out.tb, d = Distribution::back_transmission;
+      else if (same(direction.c_str(), "Transmission Back"))
+        slot = &out.tf, d = Distribution::front_transmission;
+      else if (same(direction.c_str(), "Reflection Front"))
+        slot = &out.rb, d = Distribution::back_reflection;
+      else if (same(direction.c_str(), "Reflection Back"))
+        slot = &out.rf, d = Distribution::front_reflection;
+      else
+        continue;
+      const std::string basis = textOf(block, "AngleBasis");
+      if (basis.empty()) r.fail("missing AngleBasis for a tensor tree", block);
+      if (!same(basis.c_str(), "LBNL/Shirley-Chiu"))
+        r.fail("unsupported angle basis '" + basis + "' for a tensor tree (must be 'LBNL/Shirley-Chiu')", block);
+      const pugi::xml_node node = block.child("ScatteringData");
+      const std::string_view text = node.text().get();
+      if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+        r.fail("missing ScatteringData", node ? node : block);
+      try {
+        *slot = std::make_unique<TensorTree>(TensorTree::parse(text, ndim, d));
+      } catch (const TreeError& e) {
+        r.fail(e.what(), node);
+      }
+      any = true;
+    }
+  }
+  return any;
+}
+
 }  // namespace
 
 Bsdf readBsdf(std::string_view xml, const std::string& file) {
@@ -161,46 +246,14 @@ Bsdf readBsdf(std::string_view xml, const std::string& file) {
   const pugi::xml_node definition = layer.child("DataDefinition");
   const std::string structure = textOf(definition, "IncidentDataStructure");
   if (structure.empty()) r.fail("missing IncidentDataStructure", definition ? definition : layer);
-  if (same(structure.c_str(), "TensorTree3") || same(structure.c_str(), "TensorTree4"))
-    r.fail("tensor tree BSDFs are not supported yet", definition);
-  bool rows = false;
-  if (same(structure.c_str(), "Rows"))
-    rows = true;
-  else if (!same(structure.c_str(), "Columns"))
-    r.fail("unsupported IncidentDataStructure '" + structure + "'", definition);
-
-  std::vector<AngleBasis> bases = standardBases();
-  for (const pugi::xml_node b : definition.children("AngleBasis")) readBasis(r, b, bases);
-
   Bsdf out;
   out.name = file;
-  bool any = false;
-  for (const pugi::xml_node data : layer.children("WavelengthData")) {
-    // Only visible light, as grey (Radiance's CIE-X and CIE-Z chroma are not read).
-    if (!same(textOf(data, "Wavelength").c_str(), "Visible")) continue;
-    for (const pugi::xml_node block : data.children("WavelengthDataBlock")) {
-      const std::string direction = textOf(block, "WavelengthDataDirection");
-      std::optional<KlemsMatrix>* slot = nullptr;
-      Distribution d{};
-      // WINDOW's front is Radiance's back.
-      if (same(direction.c_str(), "Transmission Front"))
-        slot = &out.tb, d = Distribution::back_transmission;
-      else if (same(direction.c_str(), "Transmission Back"))
-        slot = &out.tf, d = Distribution::front_transmission;
-      else if (same(direction.c_str(), "Reflection Front"))
-        slot = &out.rb, d = Distribution::back_reflection;
-      else if (same(direction.c_str(), "Reflection Back"))
-        slot = &out.rf, d = Distribution::front_reflection;
-      else
-        r.fail("unknown WavelengthDataDirection '" + direction + "'", block);
-      const AngleBasis& incident = basisNamed(r, bases, block, "ColumnAngleBasis");
-      const AngleBasis& outgoing = basisNamed(r, bases, block, "RowAngleBasis");
-      std::vector<float> values = scatteringData(r, block, incident.count, outgoing.count, rows);
-      slot->emplace(d, incident, outgoing, std::move(values));
-      any = true;
-    }
+  const bool tree3 = same(structure.c_str(), "TensorTree3");
+  if (tree3 || same(structure.c_str(), "TensorTree4")) {
+    if (!readTrees(r, layer, tree3 ? 3 : 4, out)) r.fail("no visible-light tensor tree (WavelengthData 'Visible')", layer);
+  } else {
+    readMatrices(r, layer, definition, structure, out);
   }
-  if (!any) r.fail("no visible-light BSDF matrix (WavelengthData 'Visible')", layer);
   // extract_diffuse(), then the transmitted Lambertian part is shared when
   // only one side has transmission data.
   if (out.rf) out.lamb_rf = out.rf->subtractMinimum();

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "bsdf/klems.h"
 #include "rad/error.h"
 
 namespace bsdf {
@@ -82,7 +83,8 @@ TEST(KlemsMatrix, IncidentAndOutgoingSidesFollowTheDistribution) {
 TEST(BsdfFile, ClearGlazingReadsAllFourDistributions) {
   const Bsdf b = readBsdfFile(testFile("clear_glazing.xml"));
   ASSERT_TRUE(b.tf && b.tb && b.rf && b.rb);
-  EXPECT_EQ(b.tf->incidentCount(), 145);
+  const auto& tf = dynamic_cast<const KlemsMatrix&>(*b.tf);
+  EXPECT_EQ(tf.incidentCount(), 145);
   // The haze (0.004 everywhere) is the Lambertian part; reflection has none.
   EXPECT_NEAR(b.lamb_tf, kPi * 0.004, 1e-5);
   EXPECT_NEAR(b.lamb_tb, kPi * 0.004, 1e-5);
@@ -91,7 +93,7 @@ TEST(BsdfFile, ClearGlazingReadsAllFourDistributions) {
   const Dir normal{0, 0, 1};
   EXPECT_NEAR(b.specularHemispherical(normal, true), 0.78, 1e-4);
   EXPECT_NEAR(b.specularHemispherical(normal, false), 0.08, 1e-4);
-  const double ohm0 = b.tf->incidentSolidAngle(0);
+  const double ohm0 = tf.incidentSolidAngle(0);
   EXPECT_NEAR(b.evaluate(normal, {0, 0, -1}), 0.004 + 0.78 / ohm0, 1e-3 * (0.78 / ohm0));
   EXPECT_NEAR(b.evaluate(normal, unit(0.5, 0, -1)), 0.004, 1e-6);  // off the through patch: the haze
   EXPECT_NEAR(b.minSolidAngle(normal, {0, 0, -1}), ohm0, 1e-12);
@@ -107,7 +109,7 @@ TEST(BsdfFile, SamplingFollowsTheCumulativeDistribution) {
   const Bsdf b = readBsdfFile(testFile("diffusing.xml"));
   ASSERT_TRUE(b.tf);
   const Dir in = unit(0.3, -0.2, 0.9);
-  const KlemsMatrix& m = *b.tf;
+  const auto& m = dynamic_cast<const KlemsMatrix&>(*b.tf);
   const auto c = m.cumulative(in);
   ASSERT_GT(c.total, 0);
   const int i = m.incidentIndex(in);
@@ -154,7 +156,7 @@ TEST(BsdfFile, AFileDefinedBasisActsAsTheStandardOne) {
   const Bsdf mine = readBsdf(quarterFile("Reflection Back", 0.05, 41 * 41, "mine", def, true), "mine.xml");
   const Bsdf standard = readBsdf(quarterFile("Reflection Back", 0.05, 41 * 41, q.name, "", true), "std.xml");
   ASSERT_TRUE(mine.rf && standard.rf);
-  EXPECT_EQ(mine.rf->incidentCount(), 41);
+  EXPECT_EQ(dynamic_cast<const KlemsMatrix&>(*mine.rf).incidentCount(), 41);
   EXPECT_NEAR(mine.lamb_rf, kPi * 0.05, 1e-4);
   for (const Dir& in : {unit(0, 0, 1), unit(0.4, 0.3, 0.5), unit(-0.9, 0.1, 0.2)})
     for (const Dir& out : {unit(0, 0.1, 1), unit(-0.4, 0.3, 0.5), unit(0.7, -0.6, 0.2)})

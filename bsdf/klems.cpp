@@ -145,6 +145,28 @@ void KlemsMatrix::patchSolidAngles(const Dir& v1, const Dir& v2, double& out_psa
   }
 }
 
+void KlemsMatrix::minPairSolidAngle(const Dir& v1, const Dir& v2, double& psa) const {
+  double out_psa = 0, inc_psa = 0;
+  patchSolidAngles(v1, v2, out_psa, inc_psa);
+  if (inc_psa > 0 && inc_psa < psa) psa = inc_psa;
+  if (out_psa > 0 && out_psa < psa) psa = out_psa;
+}
+
+void KlemsMatrix::directionSolidAngles(const Dir& v, double& min_psa, double& max_psa) const {
+  double out_psa = 0, inc_psa = 0;
+  patchSolidAngles(v, v, out_psa, inc_psa);
+  max_psa = std::max({max_psa, inc_psa, out_psa});
+  if (inc_psa > 0 && inc_psa < min_psa) min_psa = inc_psa;
+  if (out_psa > 0 && out_psa < min_psa) min_psa = out_psa;
+}
+
+bool KlemsMatrix::sample(const Dir& in, double x, double u, double v, Dir& out, double& total) const {
+  const Cumulative c = cumulative(in);
+  total = c.total;
+  if (total <= 1e-6) return false;
+  return sample(c, x, u, v, out);
+}
+
 void KlemsMatrix::computeExtrema() {
   min_psa_ = kPi;
   max_hemi_ = 0;

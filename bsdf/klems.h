@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-namespace bsdf {
+#include "bsdf/component.h"
 
-using Dir = std::array<double, 3>;
+namespace bsdf {
 
 struct AngleBasis {
   struct Ring {
@@ -47,7 +47,7 @@ const std::vector<AngleBasis>& standardBases();
 // and transmission from the front or from the back.
 enum class Distribution : std::uint8_t { front_reflection, back_reflection, front_transmission, back_transmission };
 
-class KlemsMatrix {
+class KlemsMatrix final : public Component {
  public:
   KlemsMatrix() = default;
   // `values` in Radiance's order: value(o, i) at [o * ninc + i].
@@ -70,7 +70,7 @@ class KlemsMatrix {
   double value(int i, int o) const;
   // The BSDF for a pair of directions (by reciprocity when the pair is the
   // other way round), 0 when neither way fits.
-  double evaluate(const Dir& in, const Dir& out) const;
+  double evaluate(const Dir& in, const Dir& out) const override;
   // SDqueryMtxProjSA(): the projected solid angles of the patches of v1 (as
   // outgoing) and v2 (as incident), or the other way round.
   void patchSolidAngles(const Dir& v1, const Dir& v2, double& out_psa, double& inc_psa) const;
@@ -88,11 +88,17 @@ class KlemsMatrix {
   // direction in it at (u, v).
   bool sample(const Cumulative& c, double x, double u, double v, Dir& out) const;
 
-  double minProjectedSolidAngle() const { return min_psa_; }
-  double maxHemispherical() const { return max_hemi_; }
+  // Component: the smallest positive of patchSolidAngles() for a pair, and
+  // for one direction both ways; cumulative() and sample() together.
+  void minPairSolidAngle(const Dir& v1, const Dir& v2, double& psa) const override;
+  void directionSolidAngles(const Dir& v, double& min_psa, double& max_psa) const override;
+  double hemispherical(const Dir& in) const override { return cumulative(in).total; }
+  bool sample(const Dir& in, double x, double u, double v, Dir& out, double& total) const override;
+  double minProjectedSolidAngle() const override { return min_psa_; }
+  double maxHemispherical() const override { return max_hemi_; }
   // extract_diffuse(): removes the smallest value (when above .01/pi) from
   // every entry and returns the Lambertian part it was (pi times it).
-  double subtractMinimum();
+  double subtractMinimum() override;
 
  private:
   void computeExtrema();

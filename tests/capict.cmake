@@ -2,7 +2,7 @@
 if(TARGET capict AND TARGET tpict AND TARGET apict)
   add_executable(capict_test ${CMAKE_CURRENT_LIST_DIR}/capict_test.cpp)
   target_link_libraries(capict_test PRIVATE rad GTest::gtest_main)
-  target_compile_definitions(capict_test PRIVATE RENDER_BIN="$<TARGET_FILE_DIR:capict>"
+  target_compile_definitions(capict_test PRIVATE RENDER_BIN="$<TARGET_FILE_DIR:capict>" CAPICT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              SHEET_BIN="$<TARGET_FILE_DIR:capict_sheet>")
   add_dependencies(capict_test capict tpict apict capict_sheet)
   gtest_discover_tests(capict_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -232,6 +232,42 @@ proxy polygon veil 0 0 12 .5 1.2 .1  1.5 1.2 .1  1.5 1.2 1.2  .5 1.2 1.2
   }
 }
 
+// Tensor-tree BSDFs (TensorTree3 and TensorTree4, tests/data/tensor) split
+// as Klems ones: sampled reflection indirect_glossy, the ambient part
+// indirect_diffuse; every spacing 1 still gives tpict's picture.
+TEST_F(Capict, TensorTreeBsdfEverySpacingOneEqualsTpict) {
+  const fs::path data = fs::path(CAPICT_SOURCE_DIR) / "tests" / "data" / "tensor";
+  for (const char* f : {"frosted_tt3.xml", "aniso_tt4.xml", "lambert_tt3.xml"})
+    fs::copy_file(data / f, dir_ / f, fs::copy_options::overwrite_existing);
+  write("trees.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void plastic red 0 0 5 .7 .1 .1 0 0
+void light panel 0 0 3 20 20 20
+void BSDF frosted 6 0 frosted_tt3.xml 0 0 1 . 0 3 .02 .02 .02
+void BSDF lenticular 6 0 aniso_tt4.xml 0 0 1 . 0 0
+void BSDF matte 6 0 lambert_tt3.xml 0 0 1 . 0 0
+void BSDF proxy 6 .05 aniso_tt4.xml 0 0 1 . 0 0
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+red sphere ball 0 0 4 1.2 2.2 .4 .4
+frosted polygon window 0 0 12 .3 3.2 .2  1.5 3.2 .2  1.5 3.2 1.8  .3 3.2 1.8
+lenticular polygon panel2 0 0 12 2.5 3.2 .2  3.7 3.2 .2  3.7 3.2 1.8  2.5 3.2 1.8
+matte polygon board 0 0 12 1.6 3.2 .2  2.4 3.2 .2  2.4 3.2 1.8  1.6 3.2 1.8
+proxy polygon veil 0 0 12 .5 1.2 .1  1.5 1.2 .1  1.5 1.2 1.2  .5 1.2 1.2
+)");
+  for (const std::string& ambient :
+       {std::string("-ab 0 -av .05 .05 .05 -st .05"), std::string("-ab 1 -aa 0 -ad 32 -as 0 -st .05 -ss 2")}) {
+    const rad::Picture t = render("tpict", ambient, "trees.rad");
+    const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1 -oe trees.exr", "trees.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
+    for (const char* buffer : {"indirect_diffuse", "indirect_glossy"}) {
+      double sum = 0;
+      for (const auto& p : rad::readExrFile((dir_ / "trees.exr").string(), buffer).pixels) sum += p[1];
+      EXPECT_GT(sum, 0.0) << buffer << " " << ambient;
+    }
+  }
+}
+
 // antimatter: a wall with holes (one showing its reveals as the wall), a
 // ball cut open and its cut face, a cut of the cut, and the eye inside an
 // antimatter sphere (capict resumes each first hit with the ray's clipping

@@ -23,9 +23,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       b.solidAngleRange(a, lo, hi);
       for (const bool t : {false, true}) {
         (void)b.specularHemispherical(a, t);
-        const bsdf::KlemsMatrix* m = t ? b.transmissionFrom(a) : b.reflectionOn(a);
+        const bsdf::Component* m = t ? b.transmissionFrom(a) : b.reflectionOn(a);
         bsdf::Dir out{};
-        if (m) (void)m->sample(m->cumulative(a), 0.37, 0.5, 0.99, out);
+        double total = 0;
+        if (m) (void)m->sample(a, 0.37, 0.5, 0.99, out, total);
       }
     }
   } catch (const rad::FormatError&) {

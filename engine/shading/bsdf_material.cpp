@@ -65,9 +65,9 @@ struct RayEngine::BsdfHit {
     return (l[0] * toloc[0] + l[1] * toloc[1] + l[2] * toloc[2]).normalized();
   }
   // The transmission distribution for the side the ray hit.
-  const bsdf::KlemsMatrix* transmission(bool hitfront) const {
-    if (hitfront) return sd->tf ? &*sd->tf : sd->tb ? &*sd->tb : nullptr;
-    return sd->tb ? &*sd->tb : sd->tf ? &*sd->tf : nullptr;
+  const bsdf::Component* transmission(bool hitfront) const {
+    if (hitfront) return sd->tf ? sd->tf.get() : sd->tb.get();
+    return sd->tb ? sd->tb.get() : sd->tf.get();
   }
 };
 
@@ -97,7 +97,7 @@ bool directSpecular(const BsdfHit& h, const Vec3& ldir, double omega, rad::Color
   if (src_front != view_front && maxChannel(h.cthru) > kTiny) {
     // aBSDF: the through direction is the through component's, not counted twice.
     const double dx = vsrc[0] + h.vray[0], dy = vsrc[1] + h.vray[1];
-    const bsdf::KlemsMatrix* m = sd.transmissionFrom(h.vray);
+    const bsdf::Component* m = sd.transmissionFrom(h.vray);
     const double mpsa = m ? m->minProjectedSolidAngle() : 0;
     const double tomega = omega * std::abs(vsrc[2]);
     if (dx * dx + dy * dy <= (2.5 * 4. / kPi) * (tomega + mpsa + 2. * std::sqrt(tomega * mpsa))) {
@@ -178,7 +178,7 @@ void computeThrough(BsdfHit& h, bool hitfront) {
       {-1.8f, 1.8f}, {-1.8f, -1.8f}, {1.8f, 1.8f}, {1.8f, -1.8f}, {-2.4f, 0}, {0, 2.4f},     {0, -2.4f},
       {2.4f, 0},
   }};
-  const bsdf::KlemsMatrix* dfp = h.transmission(hitfront);
+  const bsdf::Component* dfp = h.transmission(hitfront);
   if (!dfp || maxChannel(h.pcol) <= kTiny) return;
   const bsdf::Bsdf& sd = *h.sd;
   const double srchrad = std::sqrt(dfp->minProjectedSolidAngle());
@@ -357,8 +357,7 @@ void RayEngine::sampleDistribution(BsdfHit& h, bool xmit, bool hitfront, const R
   rad::Color& unsampled = xmit ? h.tunsamp : h.runsamp;
   unsampled = {};
   const bsdf::Bsdf& sd = *h.sd;
-  const bsdf::KlemsMatrix* dfp = xmit ? h.transmission(hitfront) : hitfront ? (sd.rf ? &*sd.rf : nullptr)
-                                                                             : (sd.rb ? &*sd.rb : nullptr);
+  const bsdf::Component* dfp = xmit ? h.transmission(hitfront) : hitfront ? sd.rf.get() : sd.rb.get();
   if (!dfp) return;
   double b = 0;
   rad::Color thru_coef = h.cthru;
@@ -404,12 +403,10 @@ void RayEngine::sampleDistribution(BsdfHit& h, bool xmit, bool hitfront, const R
       xrand = (n + s.next1D()) / nstarget;
     }
     const Dir vinc = jitter(h, h.sr_vpsa[0], s);
-    const auto c = dfp->cumulative(vinc);
-    double y = c.total;
-    if (y <= 1e-6) break;  // nothing to sample
     const double u = s.next1D(), v = s.next1D();
     Dir out;
-    if (!dfp->sample(c, xrand, u, v, out)) break;
+    double y = 0;
+    if (!dfp->sample(vinc, xrand, u, v, out, y)) break;  // nothing to sample
     if (hasthru) {  // too close to the view ray already traced
       const double dx = vinc[0] + out[0], dy = vinc[1] + out[1];
       if (dx * dx + dy * dy <= h.sr_vpsa[0] * h.sr_vpsa[0]) continue;
