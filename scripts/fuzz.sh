@@ -116,12 +116,20 @@ printf 'sq(x) : x*x; k = 1; h`P. = 2;\0k = 3; `v = sq(k) + k` + h`P.; $2 = $1 * 
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/cal/fuzz/cal_fuzz -max_total_time="$seconds" -max_len=4096 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
 
-# The BSDF XML reader, seeded with our Klems files (the small quarter-basis
-# one whole, the others' first 16 KB) and a tiny file of our own.
+# The BSDF XML reader, seeded with our Klems and tensor-tree files (the small
+# quarter-basis and Lambertian-tree ones whole, the others' first 16 KB) and
+# tiny files of our own (a Klems matrix, a TensorTree3 and a TensorTree4).
 corpus=build-fuzz/corpus/bsdf
 mkdir -p "$corpus"
-cp -f bsdf/testdata/quarter_rows.xml "$corpus/"
-for f in bsdf/testdata/clear_glazing.xml bsdf/testdata/diffusing.xml; do head -c 16384 "$f" > "$corpus/$(basename "$f")"; done
+cp -f bsdf/testdata/quarter_rows.xml bsdf/testdata/lambert_tt3.xml "$corpus/"
+for f in bsdf/testdata/clear_glazing.xml bsdf/testdata/diffusing.xml bsdf/testdata/frosted_tt3.xml bsdf/testdata/aniso_tt4.xml; do
+  head -c 16384 "$f" > "$corpus/$(basename "$f")"
+done
+tree_head='<WindowElement><Optical><Layer><DataDefinition><IncidentDataStructure>'
+tree_block='</IncidentDataStructure></DataDefinition><WavelengthData><Wavelength>Visible</Wavelength><WavelengthDataBlock><WavelengthDataDirection>Transmission Front</WavelengthDataDirection><AngleBasis>LBNL/Shirley-Chiu</AngleBasis><ScatteringData>'
+tree_tail='</ScatteringData></WavelengthDataBlock></WavelengthData></Layer></Optical></WindowElement>'
+printf '%sTensorTree3%s{{1 2 3 4 5 6 7 8},{0},{.5},{0},{{1}{2}{3}{4}{5}{6}{7}{8}},{0},{3},{0}}%s' "$tree_head" "$tree_block" "$tree_tail" > "$corpus/tiny_tt3.xml"
+printf '%sTensorTree4%s{{1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16}{0}{2}{0}{3}{0}{4}{0}{5}{0}{6}{0}{7}{0}{8}{.1}}%s' "$tree_head" "$tree_block" "$tree_tail" > "$corpus/tiny_tt4.xml"
 printf '<WindowElement><Optical><Layer><DataDefinition><IncidentDataStructure>Rows</IncidentDataStructure><AngleBasis><AngleBasisName>b</AngleBasisName><AngleBasisBlock><nPhis>1</nPhis><ThetaBounds><UpperTheta>40</UpperTheta></ThetaBounds></AngleBasisBlock><AngleBasisBlock><nPhis>2</nPhis><ThetaBounds><LowerTheta>40</LowerTheta><UpperTheta>90</UpperTheta></ThetaBounds></AngleBasisBlock></AngleBasis></DataDefinition><WavelengthData><Wavelength>Visible</Wavelength><WavelengthDataBlock><WavelengthDataDirection>Transmission Back</WavelengthDataDirection><ColumnAngleBasis>b</ColumnAngleBasis><RowAngleBasis>b</RowAngleBasis><ScatteringData>1,2,3 4 5 6 7 8 9</ScatteringData></WavelengthDataBlock></WavelengthData></Layer></Optical></WindowElement>' > "$corpus/tiny.xml"
 ASAN_OPTIONS=detect_leaks=1 build-fuzz/bsdf/fuzz/bsdf_fuzz -max_total_time="$seconds" -max_len=16384 \
   -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=10 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
