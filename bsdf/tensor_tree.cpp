@@ -270,6 +270,7 @@ TensorTree TensorTree::parse(std::string_view text, int ndim, Distribution d) {
   t.distribution_ = d;
   TreeParser(text, t).read();
   t.computeExtrema();
+  t.keepSlices();
   return t;
 }
 
@@ -346,8 +347,8 @@ void TensorTree::minPairSolidAngle(const Dir& v1, const Dir& v2, double& psa) co
   if (p > 0 && p < psa) psa = p;
 }
 
-bool TensorTree::slice(const Dir& in, Slice& s) const {
-  bool rev = false;
+bool TensorTree::sliceAt(const Dir& in, double* pos, bool& rev) const {
+  rev = false;
   switch (distribution_) {
     case Distribution::front_reflection:
       if (in[2] < 0) return false;
@@ -362,6 +363,20 @@ bool TensorTree::slice(const Dir& in, Slice& s) const {
       rev = in[2] > 0;
       break;
   }
+  double coord[2] = {0, 0};
+  if (ndim_ == 3) {
+    coord[0] = isoCoordinate(in);
+  } else {
+    const auto sq = rev ? diskToSquare(in[0], in[1]) : diskToSquare(-in[0], -in[1]);
+    coord[0] = sq[0], coord[1] = sq[1];
+  }
+  const int nic = ndim_ - 2;
+  for (int i = 0; i < 4; ++i) pos[i] = 0;
+  for (int i = 0; i < nic; ++i) pos[i + 2 * rev] = std::floor(coord[i] / quantum_) * quantum_ + .5 * quantum_;
+  return true;
+}
+
+void TensorTree::buildSlice(const double* pos, bool rev, Slice& s) const {
   s = Slice{};
   s.isotropic = ndim_ == 3;
   // Radiance's sides after reciprocity: outgoing to the back for back
@@ -371,17 +386,8 @@ bool TensorTree::slice(const Dir& in, Slice& s) const {
   s.emit_back = distribution_ == Distribution::back_reflection ||
                 ((distribution_ == Distribution::front_transmission || distribution_ == Distribution::back_transmission) &&
                  from_front);
-  double coord[2];
-  if (ndim_ == 3) {
-    if (rev) return true;  // Radiance does not use reciprocity here: nothing to sample
-    coord[0] = isoCoordinate(in);
-  } else {
-    const auto sq = rev ? diskToSquare(in[0], in[1]) : diskToSquare(-in[0], -in[1]);
-    coord[0] = sq[0], coord[1] = sq[1];
-  }
+  if (ndim_ == 3 && rev) return;  // Radiance does not use reciprocity here: nothing to sample
   const int nic = ndim_ - 2;
-  double pos[4] = {0, 0, 0, 0};
-  for (int i = 0; i < nic; ++i) pos[i + 2 * rev] = std::floor(coord[i] / quantum_) * quantum_ + .5 * quantum_;
   const unsigned mask = ((1u << nic) - 1u) << (2 * rev);
   double wmin = 1, wmax = 0, sum = 0;
   auto visit = [&](float value, const double* cmin, double csiz) {
@@ -396,57 +402,101 @@ bool TensorTree::slice(const Dir& in, Slice& s) const {
     wmin = std::min(wmin, csiz), wmax = std::max(wmax, csiz);
     sum += value * csiz * csiz;
     s.cells.push_back(c);
+    s.cumulative.push_back(sum);
   };
   const double origin[4] = {0, 0, 0, 0};
   TreeWalker::walk(*this, 0, origin, 1.0, pos, mask, visit);
   s.total = kPi * (sum + 1e-20 / 65536. / 65536.);
   s.min_psa = kPi * wmin * wmin;
   s.max_psa = kPi * wmax * wmax;
-  return true;
+}
+
+int TensorTree::sliceIndex(const double* pos, bool rev) const {
+  const int res = kept_resolution_;
+  const auto at = [&](double p) { return std::clamp(static_cast<int>(p * res), 0, res - 1); };
+  if (ndim_ == 3) return at(pos[0]);
+  return at(pos[2 * rev]) * res + at(pos[2 * rev + 1]);
+}
+
+void TensorTree::keepSlices() {
+  forward_.clear(), reverse_.clear();
+  kept_resolution_ = 0;
+  const int nic = ndim_ - 2;
+  const double res = 1.0 / finest_;
+  // At most 2^18 cells a side (every slice has up to res^2), about 10 MB.
+  if (std::pow(res, nic + 2) > 262144.0) return;
+  kept_resolution_ = static_cast<int>(res + .5);
+  const int count = nic == 1 ? kept_resolution_ : kept_resolution_ * kept_resolution_;
+  const bool transmits =
+      distribution_ == Distribution::front_transmission || distribution_ == Distribution::back_transmission;
+  for (const bool rev : {false, true}) {
+    if (rev && (!transmits || ndim_ == 3)) continue;
+    auto& kept = rev ? reverse_ : forward_;
+    kept.resize(static_cast<std::size_t>(count));
+    for (int k = 0; k < count; ++k) {
+      double pos[4] = {0, 0, 0, 0};
+      if (nic == 1) {
+        pos[0] = (k + .5) / kept_resolution_;
+      } else {
+        pos[2 * rev] = (k / kept_resolution_ + .5) / kept_resolution_;
+        pos[2 * rev + 1] = (k % kept_resolution_ + .5) / kept_resolution_;
+      }
+      buildSlice(pos, rev, kept[static_cast<std::size_t>(k)]);
+    }
+  }
+}
+
+const TensorTree::Slice* TensorTree::slice(const Dir& in, Slice& scratch) const {
+  double pos[4];
+  bool rev = false;
+  if (!sliceAt(in, pos, rev)) return nullptr;
+  const auto& kept = rev ? reverse_ : forward_;
+  if (kept_resolution_ && !kept.empty()) return &kept[static_cast<std::size_t>(sliceIndex(pos, rev))];
+  buildSlice(pos, rev, scratch);
+  return &scratch;
 }
 
 void TensorTree::directionSolidAngles(const Dir& v, double& min_psa, double& max_psa) const {
-  Slice s;
-  if (!slice(v, s)) return;
-  if (s.max_psa > max_psa) max_psa = s.max_psa;
-  if (s.min_psa > 0 && s.min_psa < min_psa) min_psa = s.min_psa;
+  Slice scratch;
+  const Slice* s = slice(v, scratch);
+  if (!s) return;
+  if (s->max_psa > max_psa) max_psa = s->max_psa;
+  if (s->min_psa > 0 && s->min_psa < min_psa) min_psa = s->min_psa;
 }
 
 double TensorTree::hemispherical(const Dir& in) const {
-  Slice s;
-  return slice(in, s) ? s.total : 0.0;
+  Slice scratch;
+  const Slice* s = slice(in, scratch);
+  return s ? s->total : 0.0;
 }
 
 bool TensorTree::sample(const Dir& in, double x, double u, double v, Dir& out, double& total) const {
-  Slice s;
+  Slice scratch;
+  const Slice* s = slice(in, scratch);
   total = 0;
-  if (!slice(in, s)) return false;
-  total = s.total;
-  if (total <= 1e-6 || s.cells.empty()) return false;
-  double sum = 0;
-  for (const Cell& c : s.cells) sum += c.value * c.size * c.size;
-  const double target = x * sum;
-  const Cell* chosen = nullptr;
-  double acc = 0;
-  for (const Cell& c : s.cells) {
-    const double w = c.value * c.size * c.size;
-    if (w <= 0) continue;
-    chosen = &c;
-    acc += w;
-    if (acc > target) break;
-  }
-  if (!chosen) return false;
-  const auto disk = squareToDisk(chosen->min[0] + u * chosen->size, chosen->min[1] + v * chosen->size);
+  if (!s) return false;
+  total = s->total;
+  if (total <= 1e-6 || s->cells.empty()) return false;
+  // The first cell whose running sum passes x times the whole (empty cells
+  // never do).
+  const double target = x * s->cumulative.back();
+  auto it = std::upper_bound(s->cumulative.begin(), s->cumulative.end(), target);
+  if (it == s->cumulative.end()) --it;
+  auto k = static_cast<std::size_t>(it - s->cumulative.begin());
+  while (k > 0 && s->cells[k].value <= 0) --k;
+  const Cell& c = s->cells[k];
+  const auto disk = squareToDisk(c.min[0] + u * c.size, c.min[1] + v * c.size);
   double z = 1. - disk[0] * disk[0] - disk[1] * disk[1];
   z = std::sqrt(std::max(0.0, z));
-  Dir d{disk[0], disk[1], s.emit_back ? -z : z};
-  if (s.isotropic) d = spin(d, std::atan2(-in[1], -in[0]));
+  Dir d{disk[0], disk[1], s->emit_back ? -z : z};
+  if (s->isotropic) d = spin(d, std::atan2(-in[1], -in[0]));
   out = d;
   return true;
 }
 
 void TensorTree::computeExtrema() {
   double step = TreeWalker::smallestLeaf(*this, 0);
+  finest_ = step;
   quantum_ = std::min(1. / 256., step);
   min_psa_ = kPi * step * step;
   step = std::max(step, 1. / 32.);  // a 1/32 resolution is good enough
@@ -473,6 +523,7 @@ double TensorTree::subtractMinimum() {
   if (vmin >= static_cast<float>(vmaxmin) || vmin <= .01 / kPi) return 0;  // not worth bothering about
   for (float& f : values_) f = std::max(0.f, f - vmin);
   max_hemi_ -= kPi * vmin;
+  keepSlices();
   return kPi * vmin;
 }
 

@@ -81,12 +81,23 @@ class TensorTree final : public Component {
   };
   struct Slice {
     std::vector<Cell> cells;
-    double total = 0;         // cTotal
+    std::vector<double> cumulative;  // value times area, summed up to each cell
+    double total = 0;                // cTotal
     double min_psa = 0, max_psa = 0;
     bool isotropic = false;
-    bool emit_back = false;   // outgoing directions have z < 0
+    bool emit_back = false;  // outgoing directions have z < 0
   };
-  bool slice(const Dir& in, Slice& s) const;
+  // The slice for `in`: a kept one, or built in `scratch`; null when `in`
+  // is on a side this distribution does not take light from.
+  const Slice* slice(const Dir& in, Slice& scratch) const;
+  // Where a direction's slice is taken: the fixed coordinates and whether
+  // they are the outgoing ones (reciprocity). False for the wrong side.
+  bool sliceAt(const Dir& in, double* pos, bool& rev) const;
+  void buildSlice(const double* pos, bool rev, Slice& s) const;
+  // Slices are kept for every incident cell at the finest leaf size
+  // (Radiance keeps a cache of them) unless there would be too many.
+  void keepSlices();
+  int sliceIndex(const double* pos, bool rev) const;
   void computeExtrema();
 
   int ndim_ = 4;
@@ -95,6 +106,9 @@ class TensorTree final : public Component {
   std::vector<float> values_;
   double min_psa_ = 0, max_hemi_ = 0;
   double quantum_ = 1. / 256.;  // incident coordinates are taken at the centre of their quantum
+  double finest_ = 1;           // the smallest leaf cell's width
+  int kept_resolution_ = 0;     // incident cells per dimension of the kept slices, 0: none kept
+  std::vector<Slice> forward_, reverse_;
 
   friend class TreeParser;
   friend class TreeWalker;
