@@ -48,8 +48,12 @@ add_subdirectory(pcomb)
 add_subdirectory(tests)
 
 # The toolchain's library (function files such as rayinit.cal), found by the
-# programs after RAYPATH (rad/library_dir.h).
-install(DIRECTORY lib/ DESTINATION share/capict/lib)
+# installed programs after RAYPATH in PREFIX/lib/ray, where Radiance keeps its
+# own (rad/library_dir.h).
+install(DIRECTORY lib/ DESTINATION lib/ray)
+# One manual page per installed program (man/man1; tests/install.cmake checks
+# that every program has one and every page a program).
+install(DIRECTORY man/man1 DESTINATION share/man)
 if(CAPICT_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -45,7 +45,7 @@ struct RenderOptions {
   std::vector<std::string> ambient_set_names;
   // Where function files, data files, pictures and fonts (and rayinit.cal)
   // are found: RAYPATH, then the toolchain's own library.
-  std::string function_path = rad::withToolchainLibrary(rad::kDefaultRaypath);
+  std::string function_path = rad::withToolchainLibrary(rad::kDefaultRaypath, rad::toolchainLibrary({}));
   // The global participating medium (m_mist.c, rayparticipate()).
   rad::Color medium_extinction{0.f, 0.f, 0.f};  // -me: per unit length
   rad::Color medium_albedo{0.f, 0.f, 0.f};      // -ma: 0..1

@@ -137,7 +137,7 @@ TEST(TracerInstance, MeshesAndTextInsideInstancesRenderAsFlattened) {
   const parser::Scene ws = parser::parseText(world, "world.rad", in_dir);
   const parser::Scene fs = parser::parseText(flat, "flat.rad", in_dir);
   RenderOptions options = directOnly();
-  options.function_path = rad::withToolchainLibrary(dir);  // tiny.fnt, rayinit.cal
+  options.function_path = rad::withToolchainLibrary(dir, rad::toolchainLibrary({}));  // tiny.fnt, rayinit.cal
   const Tracer inst(ws, options, load);
   const Tracer ref(fs, options);
   constexpr int kN = 64;

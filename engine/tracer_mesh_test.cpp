@@ -40,7 +40,7 @@ TEST(TracerMesh, TextOnTheMeshsOwnMaterialsIsInItsCoordinates) {
   RenderOptions options;
   options.source_jitter = 0;
   options.ambient_bounces = 0;
-  options.function_path = rad::withToolchainLibrary(dir);  // tiny.fnt, rayinit.cal
+  options.function_path = rad::withToolchainLibrary(dir, rad::toolchainLibrary({}));  // tiny.fnt, rayinit.cal
   const Tracer a(ms, options), b(ps, options);
   constexpr int kN = 64;
   int seen = 0, differ = 0;

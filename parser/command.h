@@ -22,6 +22,10 @@ struct CommandContext {
   // Where in-process xform finds the files it is given (Radiance's RAYPATH):
   // programs set it from the environment, library code never reads that.
   std::string raypath{rad::kDefaultRaypath};
+  // The toolchain's own library (rad::toolchainLibrary), searched after
+  // raypath for the function files the generators' -f names; programs set it
+  // from their own location.
+  std::string library = rad::toolchainLibrary({});
   CommandPolicy policy = CommandPolicy::all;
   bool allow_file_reads = true;        // may in-process xform open files?
   int depth = 0;                       // current command nesting

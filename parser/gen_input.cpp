@@ -33,7 +33,7 @@ std::optional<std::string> readFileText(const GeneratorInput& in, const std::str
 std::optional<FoundFile> findFunctionFile(const GeneratorInput& in, const std::string& name) {
   if (!in.ctx.allow_file_reads) throw SceneError("cannot read \"" + name + "\": reading files is refused");
   const std::optional<std::string> path =
-      rad::findOnRaypath(name, rad::withToolchainLibrary(in.ctx.raypath), in.ctx.cwd);
+      rad::findOnRaypath(name, rad::withToolchainLibrary(in.ctx.raypath, in.ctx.library), in.ctx.cwd);
   if (!path) return std::nullopt;
   std::optional<std::string> text = readFileText(in, *path);
   if (!text) return std::nullopt;

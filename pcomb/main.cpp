@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   pcomb::Environment env;
   const char* raypath = std::getenv("RAYPATH");
   env.raypath = raypath != nullptr ? raypath : std::string(rad::kDefaultRaypath);
+  env.library = rad::toolchainLibrary(rad::executablePath());
   // Radiance's warnings go to stderr as they are, without the program's name.
   env.warn = [](std::string_view message) {
     std::fprintf(stderr, "%.*s\n", static_cast<int>(message.size()), message.data());

@@ -205,7 +205,7 @@ class Combiner {
                   "PI : %.17g; nfiles : %zu; xmax : %d; ymax : %d; WE : %d; xres = xmax; yres = ymax;",
                   3.14159265358979323846, inputs_.size(), xmax_, ymax_, xyz_ ? 1 : 179);
     sources.push_back({"pcomb", prelude, ""});
-    const std::string search_path = rad::withToolchainLibrary(env_.raypath);
+    const std::string search_path = rad::withToolchainLibrary(env_.raypath, env_.library);
     for (const Options::Global& g : o_.globals) {
       if (g.kind == 'x' || g.kind == 'y') {
         const double v = evaluateNow(sources, g.text);

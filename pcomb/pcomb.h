@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "rad/raypath.h"
+
 namespace pcomb {
 
 struct Options {
@@ -40,6 +42,7 @@ Options parseOptions(const std::vector<std::string>& argv);
 
 struct Environment {
   std::string raypath;  // RAYPATH, or rad::kDefaultRaypath
+  std::string library = rad::toolchainLibrary({});  // the toolchain's own, searched after raypath
   std::function<void(std::string_view)> warn;  // Radiance's warnings; none with -w
   std::tm local_time{};  // CAPDATE=
   std::tm gmt{};         // GMT=

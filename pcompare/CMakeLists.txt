@@ -19,6 +19,7 @@ target_link_libraries(pcompare_lib PUBLIC rad TBB::tbb PRIVATE CLI11::CLI11)
 
 add_executable(pcompare main.cpp)
 target_link_libraries(pcompare PRIVATE pcompare_lib)
+install(TARGETS pcompare RUNTIME DESTINATION bin)
 
 add_executable(pcompare_test
   numeric_test.cpp

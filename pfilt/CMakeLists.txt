@@ -11,6 +11,7 @@ target_link_libraries(pfilt_lib PUBLIC rad)
 
 add_executable(pfilt main.cpp)
 target_link_libraries(pfilt PRIVATE pfilt_lib)
+install(TARGETS pfilt RUNTIME DESTINATION bin)
 
 add_executable(pfilt_test
   options_test.cpp

@@ -5,8 +5,10 @@ file(GLOB RAD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM RAD_SOURCES ${RAD_TESTS})
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-# The toolchain's library folders (lib/ installed, and in the source tree).
-set(CAPICT_INSTALLED_LIB_DIR "${CMAKE_INSTALL_PREFIX}/share/capict/lib")
+# The toolchain's library folders (lib/ installed, as Radiance's, in lib/ray;
+# and in the source tree, for the build tree's programs).
+set(CAPICT_INSTALL_LIB_SUBDIR "lib/ray")
+set(CAPICT_INSTALLED_LIB_DIR "${CMAKE_INSTALL_PREFIX}/${CAPICT_INSTALL_LIB_SUBDIR}")
 set(CAPICT_SOURCE_LIB_DIR "${PROJECT_SOURCE_DIR}/lib")
 configure_file(library_dir.h.in ${PROJECT_BINARY_DIR}/generated/rad/library_dir.h @ONLY)
 

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <array>
+
 #include "rad/library_dir.h"
 
 namespace rad {
@@ -19,14 +21,30 @@ bool readable(std::string_view base_dir, const std::string& path) {
 
 }  // namespace
 
-std::string withToolchainLibrary(std::string_view search_path) {
+std::string toolchainLibrary(std::string_view executable) {
+  if (executable.empty()) return std::string(kInstalledLibraryDir) + ':' + std::string(kSourceLibraryDir);
+  const std::string build_dir = std::string(kBuildDir) + '/';
+  if (executable.starts_with(build_dir)) return std::string(kSourceLibraryDir);
+  // PREFIX/bin/name: drop the name, then bin.
+  std::string_view dir = executable.substr(0, executable.rfind('/') == std::string_view::npos ? 0 : executable.rfind('/'));
+  const std::size_t slash = dir.rfind('/');
+  const std::string_view prefix = slash == std::string_view::npos ? std::string_view(".") : dir.substr(0, slash);
+  return std::string(prefix) + '/' + std::string(kInstallLibrarySubdir);
+}
+
+std::string withToolchainLibrary(std::string_view search_path, std::string_view library) {
   std::string path(search_path);
   // An empty path means the current directory: keep that entry explicit.
   if (path.empty() || path.back() != ':') path += ':';
-  path += kInstalledLibraryDir;
-  path += ':';
-  path += kSourceLibraryDir;
+  path += library;
   return path;
+}
+
+std::string executablePath() {
+  std::array<char, 4096> buffer{};
+  const ssize_t length = ::readlink("/proc/self/exe", buffer.data(), buffer.size() - 1);
+  if (length <= 0) return {};
+  return std::string(buffer.data(), static_cast<std::size_t>(length));
 }
 
 std::optional<std::string> findOnRaypath(std::string_view name, std::string_view search_path,

@@ -22,13 +22,28 @@ inline constexpr std::string_view kDefaultRaypath = ":/usr/local/lib/ray";
 // Relative paths are looked up from `base_dir` ("" = the process's current
 // directory); the result is not joined with it, so it reads as the name or a
 // directory of the search path does. "~user" names are not expanded.
+// The toolchain's own library folders (rad/library_dir.h) for the program
+// at `executable` (its absolute path, as rad::executablePath() gives it):
+//   - a program of this build tree (under kBuildDir): the source tree's lib/;
+//   - any other, an installed one: PREFIX/lib/ray for the program
+//     PREFIX/bin/name, wherever the installation was put or moved;
+//   - "" (the path is unknown): the configured installation's folder, then
+//     the source tree's.
+// The result is a search path (':'-separated).
+std::string toolchainLibrary(std::string_view executable);
+
 // The search path for files the toolchain ships (rayinit.cal, ...): the
 // given one (RAYPATH, or kDefaultRaypath when unset), then the toolchain's
-// own library folders (rad/library_dir.h), so that a user's file of the same
-// name wins.
-std::string withToolchainLibrary(std::string_view search_path);
+// own library folders `library` (toolchainLibrary()), so that a user's file
+// of the same name wins.
+std::string withToolchainLibrary(std::string_view search_path, std::string_view library);
 
 std::optional<std::string> findOnRaypath(std::string_view name, std::string_view search_path,
                                          std::string_view base_dir = {});
+
+// The absolute path of the running program (from /proc/self/exe), or "" when
+// the system does not tell. For main(), which passes toolchainLibrary() of it
+// down; library code does not ask.
+std::string executablePath();
 
 }  // namespace rad

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include "rad/library_dir.h"
+
 namespace rad {
 namespace {
 
@@ -85,14 +87,33 @@ TEST_F(Raypath, MissingFileIsNullopt) {
 }
 
 TEST(ToolchainLibrary, IsSearchedAfterTheGivenPathAndHoldsRayinit) {
-  const std::string path = withToolchainLibrary("a:b");
-  EXPECT_EQ(path.rfind("a:b:", 0), 0u) << path;
-  EXPECT_EQ(withToolchainLibrary("").rfind(":/", 0), 0u);  // the current directory first
-  EXPECT_EQ(withToolchainLibrary("a:").rfind("a:/", 0), 0u);
-  // The build tree finds the source tree's lib/rayinit.cal.
-  const std::optional<std::string> found = findOnRaypath("rayinit.cal", withToolchainLibrary("/nonexistent"));
+  const std::string path = withToolchainLibrary("a:b", "/lib1:/lib2");
+  EXPECT_EQ(path, "a:b:/lib1:/lib2");
+  EXPECT_EQ(withToolchainLibrary("", "/l"), ":/l");  // the current directory first
+  EXPECT_EQ(withToolchainLibrary("a:", "/l"), "a:/l");
+  // The build tree's programs find the source tree's lib/rayinit.cal.
+  const std::optional<std::string> found = findOnRaypath(
+      "rayinit.cal", withToolchainLibrary("/nonexistent", toolchainLibrary(std::string(kBuildDir) + "/engine/programs/tpict")));
   ASSERT_TRUE(found.has_value());
-  EXPECT_TRUE(found->ends_with("/lib/rayinit.cal")) << *found;
+  EXPECT_EQ(*found, std::string(kSourceLibraryDir) + "/rayinit.cal");
+}
+
+TEST(ToolchainLibrary, AnInstalledProgramFindsItBesideItsBinFolder) {
+  EXPECT_EQ(toolchainLibrary("/opt/capict/bin/tpict"), "/opt/capict/lib/ray");
+  EXPECT_EQ(toolchainLibrary("/tmp/p/bin/rcalc"), "/tmp/p/lib/ray");
+  // Never the source tree's: an installation stands on its own.
+  EXPECT_EQ(toolchainLibrary("/usr/local/bin/pcomb").find(kSourceLibraryDir), std::string::npos);
+}
+
+TEST(ToolchainLibrary, AnUnknownProgramSearchesTheConfiguredInstallationThenTheSourceTree) {
+  EXPECT_EQ(toolchainLibrary(""), std::string(kInstalledLibraryDir) + ":" + std::string(kSourceLibraryDir));
+}
+
+TEST(ToolchainLibrary, ThisTestKnowsItsOwnPath) {
+  const std::string self = executablePath();
+  ASSERT_FALSE(self.empty());
+  EXPECT_EQ(self.front(), '/');
+  EXPECT_TRUE(self.ends_with("/rad_test")) << self;
 }
 
 }  // namespace

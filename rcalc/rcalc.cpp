@@ -234,7 +234,7 @@ class Calculator {
         }
       }
     }
-    const std::string search_path = rad::withToolchainLibrary(env_.raypath);
+    const std::string search_path = rad::withToolchainLibrary(env_.raypath, env_.library);
     for (const Options::Definitions& d : o_.definitions) {
       if (!d.is_file) {
         b.addSource({"-e", d.text, ""}, false);

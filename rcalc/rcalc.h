@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "rad/raypath.h"
+
 namespace rcalc {
 
 struct Options {
@@ -46,6 +48,7 @@ Options parseOptions(const std::vector<std::string>& argv);
 
 struct Environment {
   std::string raypath;  // RAYPATH, or rad::kDefaultRaypath
+  std::string library = rad::toolchainLibrary({});  // the toolchain's own, searched after raypath
   // Radiance's warnings ("Division by zero", ...); none with -w.
   std::function<void(std::string_view)> warn;
 };

@@ -8,6 +8,7 @@ packages=(
   libembree-dev libtbb-dev libopenexr-dev libeigen3-dev libcli11-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libpugixml-dev
+  groff-base man-db
   python3-numpy
 )
 

@@ -35,6 +35,7 @@ struct RenderCommand {
   std::vector<std::string> header_words;  // argv[0] and the options, for the header
   std::vector<std::string> scene_files;   // operands: .rad files, "-" for stdin
   std::string raypath{rad::kDefaultRaypath};  // RAYPATH: where inline xform commands and -aE/-aI find files
+  std::string library = rad::toolchainLibrary({});  // the toolchain's own library, searched after raypath
 };
 
 // The program's name, as messages and the header give it: argv[0] without

@@ -29,8 +29,10 @@ class ParallelismLimit {
 };
 
 RenderSession::RenderSession(const std::vector<std::string>& argv, const ExtraOptions& extra,
-                             const rad::EnvironmentLookup& environment)
-    : program_(programName(argv)), cmd_(parseRenderCommand(argv, extra, environment)) {}
+                             const rad::EnvironmentLookup& environment, std::string library)
+    : program_(programName(argv)), cmd_(parseRenderCommand(argv, extra, environment)) {
+  cmd_.library = std::move(library);
+}
 
 RenderSession::~RenderSession() = default;
 
@@ -55,6 +57,7 @@ void RenderSession::prepare() {
 
   parser::ParseOptions scene_options;
   scene_options.commands.raypath = cmd_.raypath;
+  scene_options.commands.library = cmd_.library;
   // .rad files, '!' commands, or one octree (its cube and header kept, as rpict's).
   parser::SceneInput input;
   if (!cmd_.scene_files.empty()) {
@@ -74,7 +77,7 @@ void RenderSession::prepare() {
   std::optional<SceneCube> cube;
   if (input.cube) cube = SceneCube{Vec3(input.cube->origin[0], input.cube->origin[1], input.cube->origin[2]), input.cube->size};
   RenderOptions render = cmd_.render;
-  render.function_path = rad::withToolchainLibrary(cmd_.raypath);
+  render.function_path = rad::withToolchainLibrary(cmd_.raypath, cmd_.library);
   if (render.uncorrelated)
     render.seed = static_cast<std::uint64_t>(
         std::chrono::system_clock::now().time_since_epoch().count());
@@ -132,7 +135,8 @@ int runRenderer(int argc, char** argv, const rad::EnvironmentLookup& environment
     return 0;
   }
   return rad::runProgram(name, [&] {
-    RenderSession session(args, program.options, environment);
+    // The installed program's library is beside its bin/ (rad/raypath.h).
+    RenderSession session(args, program.options, environment, rad::toolchainLibrary(rad::executablePath()));
     if (session.answerInfoRequest()) return 0;
     if (program.validate) program.validate(session.command());
     session.prepare();

@@ -13,6 +13,7 @@
 #include "engine/tracer.h"
 #include "parser/scene.h"
 #include "rad/header.h"
+#include "rad/raypath.h"
 #include "rad/view.h"
 
 namespace engine {
@@ -23,8 +24,10 @@ class RenderSession {
   // `environment` is the process environment, which main() reads and passes
   // (rad::environmentLookup(environ)): $VAR words take their values from it,
   // and RAYPATH tells where the scene's inline xform commands find files.
+  // `library` is the toolchain's own library (rad::toolchainLibrary of the
+  // program's path), searched after RAYPATH.
   RenderSession(const std::vector<std::string>& argv, const ExtraOptions& extra,
-                const rad::EnvironmentLookup& environment);
+                const rad::EnvironmentLookup& environment, std::string library = rad::toolchainLibrary({}));
   ~RenderSession();
 
   // Prints -defaults or -version when asked for; true if it did (then exit 0).

@@ -8,6 +8,7 @@
 #include "octree/getbbox.h"
 #include "rad/options.h"
 #include "rad/program.h"
+#include "rad/raypath.h"
 
 extern char** environ;
 
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
     if (inputs.empty()) inputs.push_back("-");
     parser::CommandContext commands;
     if (const char* raypath = std::getenv("RAYPATH")) commands.raypath = raypath;
+    commands.library = rad::toolchainLibrary(rad::executablePath());
     const octree::CubeLookup cubes = octree::fileCubes(commands);
     const octree::BoundsOutput out = octree::sceneBounds(inputs, commands, cubes.instance, cubes.mesh);
     if (!no_warnings)

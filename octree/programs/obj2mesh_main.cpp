@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     bool no_warnings = false;
     parser::ParseOptions parse;
     if (const char* raypath = std::getenv("RAYPATH")) parse.commands.raypath = raypath;
+    parse.commands.library = rad::toolchainLibrary(rad::executablePath());
     parser::Scene materials;
     rad::OptionParser parser("obj2mesh");
     // -a and -l read their files at once, in order, as Radiance's do.

@@ -8,6 +8,7 @@
 #include "octree/oconv.h"
 #include "rad/options.h"
 #include "rad/program.h"
+#include "rad/raypath.h"
 
 extern char** environ;
 
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
     if (opt.inputs.empty() && opt.input_octree.empty()) opt.inputs.push_back("-");
     parser::CommandContext commands;
     if (const char* raypath = std::getenv("RAYPATH")) commands.raypath = raypath;
+    commands.library = rad::toolchainLibrary(rad::executablePath());
     const octree::OconvOutput out = octree::runOconv(opt, commands);
     if (!no_warnings)
       for (const std::string& w : out.warnings) std::fprintf(stderr, "oconv: warning: %s\n", w.c_str());

@@ -13,6 +13,7 @@
 #include "parser/gen_input.h"
 #include "parser/generator.h"
 #include "rad/program.h"
+#include "rad/raypath.h"
 
 namespace parser {
 
@@ -51,6 +52,7 @@ inline int runInputGenerator(const char* program,
     return input;
   };
   if (const char* raypath = std::getenv("RAYPATH")) in.ctx.raypath = raypath;
+  in.ctx.library = rad::toolchainLibrary(rad::executablePath());
   in.ctx.max_output = static_cast<std::size_t>(-1);
   return rad::runProgram(program, [&] {
     GeneratorOutput out;

@@ -22,6 +22,7 @@
 #include "rad/error.h"
 #include "rad/options.h"
 #include "rad/program.h"
+#include "rad/raypath.h"
 #include "rif/executive.h"
 #include "rif/variables.h"
 
@@ -151,6 +152,7 @@ int main(int argc, char** argv) {
     }
     parser::CommandContext commands;
     if (const char* raypath = std::getenv("RAYPATH")) commands.raypath = raypath;
+    commands.library = rad::toolchainLibrary(rad::executablePath());
     rif::Host host;
     host.file_date = fileDate;
     host.now = [] { return static_cast<std::int64_t>(std::time(nullptr)); };
