@@ -21,7 +21,7 @@ constexpr std::array kSupported{
     Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
     Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
     Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
-    Type::plastic2, Type::metal2, Type::trans2, Type::ashik2,
+    Type::plastic2, Type::metal2, Type::trans2, Type::ashik2, Type::WGMDfunc,
 };
 
 // The colour in real arguments first .. first + 2.
@@ -121,6 +121,8 @@ MaterialParams decode(const parser::Scene& scene, const parser::Object& o, Funct
       return decodeAniso(scene, o, functions);
     case Type::ashik2:
       return decodeAshik(scene, o, functions);
+    case Type::WGMDfunc:
+      return decodeWgmd(scene, o, functions);
     case Type::plastic:
     case Type::metal:
     case Type::trans: {
@@ -210,6 +212,7 @@ bool isTransparent(const MaterialParams& m) {
   if (const auto* n = std::get_if<NormalMaterial>(&m)) return n->has_transmission;
   if (const auto* b = std::get_if<BrtdfMaterial>(&m)) return b->transparent;
   if (const auto* a = std::get_if<AnisoMaterial>(&m)) return a->kind == AnisoMaterial::Kind::trans;
+  if (const auto* w = std::get_if<WgmdMaterial>(&m)) return w->transparent;
   return false;
 }
 

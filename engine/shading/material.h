@@ -11,6 +11,7 @@
 #include "engine/ray.h"
 #include "engine/shading/anisotropic.h"
 #include "engine/shading/pattern.h"
+#include "engine/shading/wgmd.h"
 #include "parser/scene.h"
 #include "rad/color.h"
 #include "rad/data_file.h"
@@ -100,7 +101,7 @@ struct BrtdfMaterial {
 };
 
 using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
-                                    FunctionMaterial, BrtdfMaterial, AnisoMaterial, AshikMaterial>;
+                                    FunctionMaterial, BrtdfMaterial, AnisoMaterial, AshikMaterial, WgmdMaterial>;
 
 // The decoded material of every scene object: material objects (and aliases
 // standing for one) have theirs, every other object std::monostate. Only

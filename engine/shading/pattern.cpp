@@ -179,6 +179,7 @@ class Builder {
     cal_.addHostFunction("source_phi", 1);
   }
   bool libraryLoaded() const { return library_loaded_; }
+  std::vector<std::int32_t> chains;  // FunctionCompiler::walkChain()'s
 
   // The context of an object's function file (string argument `file_arg`).
   std::string loadFunctionFile(const parser::Object& o, std::size_t file_arg) {
@@ -315,6 +316,8 @@ cal::FunctionRef FunctionCompiler::function(const parser::Object& o, std::size_t
 const rad::DataSet* FunctionCompiler::dataFile(const parser::Object& o, std::size_t arg) {
   return builder_->dataFile(o, o.strings[arg]);
 }
+
+void FunctionCompiler::walkChain(std::int32_t modifier) { builder_->chains.push_back(modifier); }
 
 bool Patterns::handles(Type t) {
   switch (t) {
@@ -661,6 +664,7 @@ Patterns::Patterns(const parser::Scene& scene, const std::string& function_path,
       walk(o.modifier);
     else if (flags(i) & parser::kMaterial) walk(i);
   }
+  for (const std::int32_t m : builder.chains) walk(m);
   for (std::int32_t i = 0; i < n; ++i)
     if (!walked[static_cast<std::size_t>(i)]) entries_[static_cast<std::size_t>(i)].material = at(i).material;
   if (builder.libraryLoaded()) {

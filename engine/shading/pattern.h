@@ -102,6 +102,10 @@ class FunctionCompiler {
   // The data file string argument `arg` names, read once however many use
   // it, kept as long as the Patterns.
   const rad::DataSet* dataFile(const parser::Object& o, std::size_t arg);
+  // Asks for the pattern chain from object `modifier` (patterns and
+  // textures only) to have its Patterns::Entry, as a material's own
+  // modifier has: WGMDfunc's independent modifiers.
+  void walkChain(std::int32_t modifier);
 
  private:
   friend class Patterns;

@@ -160,6 +160,7 @@ RayEngine::Result RayEngine::shadeMaterial(std::int32_t entry, const Ray& ray, c
         else if constexpr (std::is_same_v<T, BrtdfMaterial>) return shadeBrtdf(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, AnisoMaterial>) return shadeAniso(m, tx, ray, hit, path, sampler, split);
         else if constexpr (std::is_same_v<T, AshikMaterial>) return shadeAshik(m, tx, ray, hit, path, sampler, split);
+        else if constexpr (std::is_same_v<T, WgmdMaterial>) return shadeWgmd(m, tx, ray, hit, path, sampler, split);
         else return passThrough(ray, hit, path, sampler, split);  // not a material: Radiance's raytrans
       },
       params);

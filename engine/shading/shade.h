@@ -160,6 +160,18 @@ class RayEngine {
                     const Path& path, Sampler& sampler, const Split* split) const;
   void ashikGlossy(const AshikHit& n, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
   static rad::Color ashikSourceCoefficient(const AshikHit& n, const Vec3& l, double omega);
+  // WGMDfunc (wgmd_material.cpp).
+  struct WgmdPart;
+  struct WgmdHit;
+  Result shadeWgmd(const WgmdMaterial& m, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                   const Path& path, Sampler& sampler, const Split* split) const;
+  WgmdPart wgmdPart(const WgmdModifier& mod, const Texturing& tx, const Ray& ray, const SurfaceHit& hit,
+                    const Path& path) const;
+  static bool wgmdSpecular(const WgmdSpecular& s, const WgmdPart& p, Patterns::MaterialScope& scope,
+                           const Vec3& u_local, rad::Color& color, double& au, double& av, AnisoFrame& frame,
+                           bool& pure);
+  static rad::Color wgmdSourceCoefficient(const WgmdHit& w, const Vec3& l, double omega, double source_jitter);
+  void wgmdGlossy(const WgmdHit& w, const Path& path, Sampler& sampler, const Split* split, Accum& acc) const;
 
   // One specular child ray of component `id` at `hit` (glass's, BRTDfunc's,
   // plastic's pure reflection and transmission): notes the coefficient and,
