@@ -178,6 +178,120 @@ floor polygon carpet 0 0 12 0 0 .01  4 0 .01  4 4 .01  0 4 .01
 // transmission. Every spacing 1 still gives tpict's picture, with the
 // ambient calculation too (uncached: capict fills an irradiance cache in
 // another order), and the breakable buffers hold their share.
+// A Klems file over the quarter basis (41 patches): on the matrix diagonal
+// (the through and mirror patches) `peak`, elsewhere `haze`, for both sides.
+std::string quarterKlems(double t_peak, double t_haze, double r_peak, double r_haze) {
+  std::string xml =
+      "<WindowElement><Optical><Layer><DataDefinition><IncidentDataStructure>Columns</IncidentDataStructure>"
+      "</DataDefinition><WavelengthData><Wavelength>Visible</Wavelength>\n";
+  for (const char* d : {"Transmission Front", "Transmission Back", "Reflection Front", "Reflection Back"}) {
+    const bool t = d[0] == 'T';
+    xml += std::string("<WavelengthDataBlock><WavelengthDataDirection>") + d +
+           "</WavelengthDataDirection><ColumnAngleBasis>LBNL/Klems Quarter</ColumnAngleBasis><RowAngleBasis>"
+           "LBNL/Klems Quarter</RowAngleBasis><ScatteringData>\n";
+    for (int o = 0; o < 41; ++o)
+      for (int i = 0; i < 41; ++i)
+        xml += std::to_string(o == i ? (t ? t_peak : r_peak) : (t ? t_haze : r_haze)) + (i == 40 ? "\n" : " ");
+    xml += "</ScatteringData></WavelengthDataBlock>\n";
+  }
+  return xml + "</WavelengthData></Layer></Optical></WindowElement>\n";
+}
+
+// BSDF and aBSDF (issue 16): their sampled reflection is indirect_glossy and
+// their ambient part indirect_diffuse, breakable; with every spacing 1
+// capict equals tpict.
+TEST_F(Capict, BsdfMaterialsEverySpacingOneEqualsTpict) {
+  write("pane.xml", quarterKlems(3.0, 0.01, 0.8, 0.0));
+  write("diffuser.xml", quarterKlems(0.6, 0.1, 0.05, 0.08));
+  write("bsdf.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void plastic red 0 0 5 .7 .1 .1 0 0
+void light panel 0 0 3 20 20 20
+void BSDF pane 6 0 pane.xml 0 0 1 . 0 3 .02 .02 .02
+void aBSDF apane 5 pane.xml 0 0 1 . 0 0
+void BSDF diffuser 6 0 diffuser.xml 0 0 1 . 0 9 .01 .01 .01 .02 .02 .02 .01 .01 .01
+void BSDF proxy 6 .05 diffuser.xml 0 0 1 . 0 0
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+red sphere ball 0 0 4 1.2 2.2 .4 .4
+pane polygon window 0 0 12 .3 3.2 .2  1.5 3.2 .2  1.5 3.2 1.8  .3 3.2 1.8
+apane polygon awindow 0 0 12 1.6 3.2 .2  2.4 3.2 .2  2.4 3.2 1.8  1.6 3.2 1.8
+diffuser polygon panel2 0 0 12 2.5 3.2 .2  3.7 3.2 .2  3.7 3.2 1.8  2.5 3.2 1.8
+proxy polygon veil 0 0 12 .5 1.2 .1  1.5 1.2 .1  1.5 1.2 1.2  .5 1.2 1.2
+)");
+  for (const std::string& ambient :
+       {std::string("-ab 0 -av .05 .05 .05 -st .05"), std::string("-ab 1 -aa 0 -ad 32 -as 0 -st .05 -ss 2")}) {
+    const rad::Picture t = render("tpict", ambient, "bsdf.rad");
+    const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1 -oe bsdf.exr", "bsdf.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
+    for (const char* buffer : {"indirect_diffuse", "indirect_glossy"}) {
+      double sum = 0;
+      for (const auto& p : rad::readExrFile((dir_ / "bsdf.exr").string(), buffer).pixels) sum += p[1];
+      EXPECT_GT(sum, 0.0) << buffer << " " << ambient;
+    }
+  }
+}
+
+// antimatter: a wall with holes (one showing its reveals as the wall), a
+// ball cut open and its cut face, a cut of the cut, and the eye inside an
+// antimatter sphere (capict resumes each first hit with the ray's clipping
+// state, and at the cut face itself).
+TEST_F(Capict, AntimatterEverySpacingOneEqualsTpict) {
+  write("am.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void plastic red 0 0 5 .7 .2 .1 .04 .05
+void glass pane 0 0 3 .8 .8 .8
+void light panel 0 0 3 20 20 20
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+wall polygon screen 0 0 12 .5 2.8 0  3.5 2.8 0  3.5 2.8 2.5  .5 2.8 2.5
+void antimatter hole 2 void wall 0 0
+!genbox hole h1 .6 .3 .8 | xform -t .7 2.65 .7
+void antimatter reveal 1 wall 0 0
+!genbox reveal h2 .6 .3 .8 | xform -t 2.6 2.65 .7
+red sphere ball 0 0 4 2 2 .5 .45
+pane sphere bubble 0 0 4 1.2 1.6 .4 .3
+void antimatter cut 2 red pane 0 0
+!genbox cut c .5 .5 .5 | xform -t 2 1.5 .5
+void antimatter keep 1 cut 0 0
+keep sphere k 0 0 4 2.2 1.7 .8 .15
+void antimatter around 1 wall 0 0
+around sphere eye 0 0 4 2 .2 1.5 .3
+)");
+  for (const std::string& ambient : {std::string("-ab 0 -av .05 .05 .05"), std::string("-ab 1 -aa 0 -ad 32 -as 0")}) {
+    const rad::Picture t = render("tpict", ambient, "am.rad");
+    const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1", "am.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
+  }
+}
+
+// prism1 and prism2: the lamp's light redirected through panels as virtual
+// sources, and what view rays see through them (all in `direct`).
+TEST_F(Capict, PrismsEverySpacingOneEqualsTpict) {
+  write("pr.cal", R"(bend_coef = .55 + .2 * DzA;
+bend_x = Dx - A1 * abs(Dz);
+back_y = Dy + A2 * Dz;
+back_z = -Dz;
+)");
+  write("pr.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void plastic red 0 0 5 .7 .2 .1 .04 .05
+void light panel 0 0 3 20 20 20
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+red sphere ball 0 0 4 2.8 2.6 .4 .4
+void prism1 shelf 5 bend_coef bend_x Dy Dz pr.cal 0 1 .6
+shelf polygon p1 0 0 12 .8 1.2 1.8  2 1.2 1.8  2 2.4 1.8  .8 2.4 1.8
+void prism2 split 11 bend_coef bend_x Dy Dz .3 Dx back_y back_z pr.cal -rz 15 0 2 -.4 .2
+split polygon p2 0 0 12 2.2 1.6 1.2  3.4 1.6 1.2  3.4 3 1.2  2.2 3 1.2
+)");
+  for (const std::string& ambient : {std::string("-ab 0 -av .05 .05 .05"), std::string("-ab 1 -aa 0 -ad 32 -as 0")}) {
+    const rad::Picture t = render("tpict", ambient, "pr.rad");
+    const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1", "pr.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
+  }
+}
+
 TEST_F(Capict, FunctionMaterialsEverySpacingOneEqualsTpict) {
   write("fm.cal", R"(lobe(x, y, z) = A5 * max(0, x*(Dx + 2*RdotP*NxP) + y*(Dy + 2*RdotP*NyP) + z*(Dz + 2*RdotP*NzP)) ^ A6;
 through(x, y, z, w) = if(x*NxP + y*NyP + z*NzP, lobe(x, y, z), A7 * max(0, x*Dx + y*Dy + z*Dz) ^ 8);
@@ -251,6 +365,83 @@ satin sphere ball 0 0 4 2.8 2.6 .5 .4
       for (const auto& p : rad::readExrFile((dir_ / "an.exr").string(), buffer).pixels) sum += p[1];
       EXPECT_GT(sum, 0.0) << buffer << " " << ambient;
     }
+  }
+}
+
+// Mist and the global medium (issue 16): the extinction and in-scattering
+// along a view ray before its first hit go with the direct pass (they have
+// no material coefficient to factor out), the extinction also scales every
+// breakable component's coefficient. Every spacing 1 still gives tpict's
+// picture, with the eye inside a mist that names its sources (the view rays
+// learn it at the mist's boundary), a mist volume seen from outside, a
+// mirror and a plastic ball inside them, and the ambient calculation
+// (uncached).
+TEST_F(Capict, MistEverySpacingOneEqualsTpict) {
+  write("mist.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void plastic shiny 0 0 5 .7 .2 .1 .05 .02
+void mirror glassy 0 0 3 .8 .8 .8
+void spotlight warm 0 0 7 60 50 30 40 0 0 -1
+void light bulb_light 0 0 3 30 30 30
+!genbox wall room 4 4 3 -i
+warm ring spot 0 0 8 1.2 2.6 2.95 0 0 -1 0 .08
+bulb_light sphere bulb 0 0 4 3 1.5 2 .08
+shiny sphere ball 0 0 4 2.6 2.8 .4 .4
+glassy polygon mirror_pane 0 0 12 .2 3.9 .2  3.8 3.9 .2  3.8 3.9 2  .2 3.9 2
+void mist fog 1 spot 0 7 .12 .12 .12 .8 .8 .8 .2
+!genbox fog fogbox 3.98 3.98 2.98 | xform -t .01 .01 .01
+void mist ball_fog 1 bulb 0 6 .5 .35 .2 .9 .9 .9
+ball_fog sphere fog_ball 0 0 4 2.8 1.6 1.6 .7
+)");
+  for (const std::string& options : {std::string("-ab 0 -av .05 .05 .05 -ms .2"),
+                                     std::string("-ab 1 -aa 0 -ad 16 -as 0 -me .02 .02 .02 -ma .5 .5 .5")}) {
+    const rad::Picture t = render("tpict", options, "mist.rad");
+    const rad::Picture c = render("capict", options + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1", "mist.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << options;
+  }
+}
+
+// dielectric and interface split as glass: their reflection is the
+// breakable glass_reflection, what is seen through them glass_transmission
+// in the direct pass. A glass of water (dielectric glass, interface between
+// glass and water, a textured and tinted water surface), a prism reflecting
+// totally and a Hartmann crystal: every spacing 1 still gives tpict's
+// picture, with the ambient calculation too (uncached), and the
+// reflections are in their buffer.
+TEST_F(Capict, DielectricsEverySpacingOneEqualsTpict) {
+  write("d.cal", "wave_x = .05*sin(Px*40);\nwave_y = .05*cos(Py*40);\nwave_z = 0;\ntint_g = .6 + .4*sin(Px*20)^2;\n");
+  write("d.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
+void light panel 0 0 3 20 20 20
+void dielectric glass 0 0 5 .85 .9 .88 1.5 0
+void interface glasswater 0 0 8 .85 .9 .88 1.5 .6 .8 .9 1.33
+void texfunc ripples 4 wave_x wave_y wave_z d.cal
+0
+0
+ripples colorfunc tint 4 1 tint_g 1 d.cal
+0
+0
+tint dielectric water 0 0 5 .6 .8 .9 1.33 0
+void dielectric crystal 0 0 5 .6 .8 .95 1.5 20
+!genbox wall room 4 4 3 -i
+panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
+glass cylinder outer 0 0 7 2 2 .01 2 2 1 .4
+glass ring bottom 0 0 8 2 2 .01 0 0 -1 0 .4
+glass ring rim 0 0 8 2 2 1 0 0 1 .36 .4
+glass tube inner 0 0 7 2 2 .7 2 2 1 .36
+glasswater tube wet 0 0 7 2 2 .06 2 2 .7 .36
+glasswater ring wetbottom 0 0 8 2 2 .06 0 0 1 0 .36
+water ring surface 0 0 8 2 2 .7 0 0 1 0 .36
+crystal sphere ball 0 0 4 1 2.4 .5 .4
+!genprism crystal prism 3 0 0 .3 .3 .6 0 -l 0 0 .7 | xform -rx 90 -t 2.8 2.2 0
+)");
+  for (const std::string& ambient : {std::string("-ab 0 -av .05 .05 .05"), std::string("-ab 1 -aa 0 -ad 16 -as 0")}) {
+    const rad::Picture t = render("tpict", ambient, "d.rad");
+    const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1 -oe d.exr", "d.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
+    double sum = 0;
+    for (const auto& p : rad::readExrFile((dir_ / "d.exr").string(), "glass_reflection").pixels) sum += p[1];
+    EXPECT_GT(sum, 0.0) << ambient;
   }
 }
 

@@ -100,6 +100,14 @@ defaults)
   grep -qP '^-x  512      \t\t\t# x resolution$' d || fail "-x line"
   grep -qP '^-ab 0        \t\t\t# ambient bounces$' d || fail "-ab line"
   grep -qP '^-lw 1.00e-04\t\t\t# limit weight$' d || fail "-lw line"
+  # The medium's lines as rpict prints them, and the values given.
+  grep -qP '^-me 0.00e\+00 0.00e\+00 0.00e\+00\t# mist extinction coefficient$' d || fail "-me line"
+  grep -qP '^-ma 0.000000 0.000000 0.000000\t# mist scattering albedo$' d || fail "-ma line"
+  grep -qP '^-mg 0.000000\t\t\t# mist scattering eccentricity$' d || fail "-mg line"
+  grep -qP '^-ms 0.000000\t\t\t# mist sampling distance$' d || fail "-ms line"
+  "$CAPICT" -me .1 .2 .3 -ma .5 .5 .5 -mg .4 -ms .25 -defaults > d4 || fail "capict -defaults with the medium"
+  grep -qP '^-me 1.00e-01 2.00e-01 3.00e-01\t' d4 || fail "-me not shown"
+  grep -qP '^-mg 0.400000\t' d4 || fail "-mg not shown"
   "$TPICT" -ab 2 -vh 30 -defaults > d2 || fail "-defaults after options"
   grep -qP '^-ab 2 ' d2 || fail "-defaults does not show -ab 2"
   grep -qP '^-vh 30.000000\t' d2 || fail "-defaults does not show -vh 30"
@@ -113,17 +121,34 @@ errors)
   expect_fail_with 1 "command line error at '-x'" "$TPICT" -x abc room.rad
   expect_fail_with 1 "command line error at '-bvx'" "$TPICT" -bvx room.rad
   expect_fail_with 1 "option -pd not supported yet" "$TPICT" -pd .1 room.rad
+  # The global medium's options: out-of-range values are refused, with the option named.
+  expect_fail_with 1 "-me: negative extinction coefficient" "$TPICT" -me .1 -.1 .1 room.rad
+  expect_fail_with 1 "-ma: albedo outside 0..1" "$TPICT" -ma .5 1.5 .5 room.rad
+  expect_fail_with 1 "-mg: eccentricity outside (-1, 1]" "$CAPICT" -mg -1 room.rad
+  expect_fail_with 1 "-ms: negative sampling distance" "$APICT" -ms -1 room.rad
+  printf 'void mist m 0 0 6 .1 .1 .1 2 2 2\nm sphere s 0 0 4 0 0 0 1\n' > badmist.rad
+  expect_fail_with 1 "tpict: badmist.rad:1: mist 'm': scattering albedo outside 0..1" "$TPICT" badmist.rad
   expect_fail_with 1 "standard input: not an octree" "$TPICT" -vp 0 0 0 < /dev/null
   expect_fail_with 2 "tpict: missing.rad: cannot open file: No such file or directory" "$TPICT" missing.rad
   printf 'void plastic p 0 0 4 1 1 1 0\n' > bad.rad
   expect_fail_with 1 "tpict: bad.rad:1: plastic 'p': expected 5 real arguments, got 4" "$TPICT" bad.rad
-  printf 'void plastic p 0 0 5 1 1 1 0 0\nvoid antimatter a 1 p 0 0\na sphere s 0 0 4 0 0 0 1\n' > unsup.rad
+  printf 'void plastic p 0 0 5 1 1 1 0 0\nvoid WGMDfunc wg 13 0 .1 .1 0 0 .1 .1 0 0 0 0 0 .\n0\n9 .5 .5 .5 .05 0 0 0 0 0\nwg sphere s 0 0 4 0 0 0 1\n' > unsup.rad
   expect_fail_with 1 "not supported yet" "$TPICT" unsup.rad
+  # antimatter cutting a modifier not defined before it (rpict only warns:
+  # the hole would silently be missing).
+  printf 'void plastic p 0 0 5 1 1 1 0 0\nvoid antimatter a 2 void wal 0 0\na sphere s 0 0 4 0 0 0 1\n' > anti.rad
+  expect_fail_with 1 "tpict: anti.rad:2: antimatter 'a': undefined modifier 'wal'" "$TPICT" anti.rad
   # A function file the scene names is looked for when the scene is loaded.
   printf 'void brightfunc b 2 x x.cal 0 0\nb plastic p 0 0 5 1 1 1 0 0\np sphere s 0 0 4 0 0 0 1\n' > nofile.rad
   expect_fail_with 1 "tpict: nofile.rad:1: brightfunc 'b': cannot find function file \"x.cal\"" "$TPICT" nofile.rad
   printf 'void brightfunc b 2 y+ . 0 0\nb plastic p 0 0 5 1 1 1 0 0\np sphere s 0 0 4 0 0 0 1\n' > syntax.rad
   expect_fail_with 1 "tpict: syntax.rad:1: brightfunc 'b'" "$TPICT" syntax.rad
+  # dielectric and interface: an index that is not positive, a wrong count.
+  printf 'void dielectric d 0 0 5 1 1 1 -1.5 0\nd sphere s 0 0 4 0 0 0 1\n' > badindex.rad
+  expect_fail_with 1 "tpict: badindex.rad:1: dielectric 'd': the refractive index must be positive, not -1.500000" \
+    "$TPICT" badindex.rad
+  printf 'void interface i 0 0 7 1 1 1 1.5 1 1 1\n' > badcount.rad
+  expect_fail_with 1 "tpict: badcount.rad:1: interface 'i': expected 8 real arguments, got 7" "$TPICT" badcount.rad
   expect_fail_with 1 "illegal horizontal view size" "$TPICT" -vh 200 room.rad
   # Ambient files: one that cannot be created is a system error, one that is
   # not an ambient file bad input.

@@ -22,19 +22,38 @@ namespace engine {
 // part (their brdf is evaluated towards light sources only, in `direct`; no
 // specular rays), and BRTDfunc, the coated glazing of Radiance's glaze, as
 // glass: what it lets through is glass_transmission and its reflection
-// glass_reflection. The anisotropic materials split as their isotropic
+// glass_reflection. dielectric and interface split as glass too: the
+// refracted ray is glass_transmission (in the direct pass: what a curved
+// solid shows through it changes too fast to interpolate), the reflected
+// ray glass_reflection (breakable).
+// The anisotropic materials split as their isotropic
 // relatives: plastic2, metal2 and trans2 as plastic, metal and trans, ashik2
 // as plastic (their ambient parts indirect_diffuse, their sampled specular
 // rays, which are always rough, indirect_glossy, their parts towards light
 // sources direct); none has pure specular rays.
+// The participating medium (mist, -me -ma) along a primary ray before its
+// first hit is part of `direct`, non-breakable: the light it scatters in
+// has no material coefficient at the hit to factor out; its extinction
+// multiplies every component and every coefficient.
+// BSDF and aBSDF (Klems data) split as windows: their part
+// towards light sources is direct, their Lambertian and unsampled parts
+// indirect_diffuse, their sampled reflection indirect_glossy, and what is
+// seen through them (sampled transmission, aBSDF's through component)
+// glass_transmission.
+// antimatter adds none: it only changes what a ray goes on to see (the
+// surfaces behind a hole it cuts split as their own materials do, a cut face
+// as its first modifier's material does).
+// prism1 and prism2 add none either: the light they redirect from sources
+// (their virtual sources) and what a ray sees through them is `direct`, as
+// mirrors' virtual sources are.
 enum class ComponentId : std::uint8_t {
-  direct,              // light sources (virtual ones included) and emission; function materials' brdf
+  direct,              // light sources (virtual ones included) and emission; function materials' brdf; prisms
   mirror,              // mirror reflection
-  glass_transmission,  // light through glass, and BRTDfunc's transmission ray
+  glass_transmission,  // light through glass, BRTDfunc's transmission ray, dielectric's refracted ray
   indirect_diffuse,    // ambient light reflected and transmitted (the -av term at -ab 0), function materials' too
   indirect_specular,   // pure specular reflection and transmission rays of plastic, metal, trans
   indirect_glossy,     // rough specular rays (the anisotropic materials' too)
-  glass_reflection,    // light reflected by glass, and BRTDfunc's reflection ray
+  glass_reflection,    // light reflected by glass, BRTDfunc's and dielectric's reflection ray
   count,
 };
 inline constexpr int kComponentCount = static_cast<int>(ComponentId::count);

@@ -4,12 +4,15 @@
 // scene-format.md §4 gives the argument lists and their meaning.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <variant>
 #include <vector>
 
+#include "bsdf/bsdf.h"
 #include "engine/ray.h"
 #include "engine/shading/anisotropic.h"
+#include "engine/shading/clip_set.h"
 #include "engine/shading/pattern.h"
 #include "engine/shading/wgmd.h"
 #include "parser/scene.h"
@@ -34,6 +37,22 @@ struct GlassMaterial {
   rad::Color transmissivity;   // per channel, clamped >= 1e-15 when any is > 1e-15
   double refractive_index = 1.52;
   bool opaque = false;         // all transmissivities <= 1e-15: blocks shadow rays
+};
+
+// dielectric and interface (Radiance's m_dielectric): a boundary between two
+// media, each with its transmission per unit distance (Radiance's
+// primaries; 1 is clear). `inside` is the medium behind the surface normal,
+// `outside` (interface only; a dielectric's outside is the surrounding
+// medium the ray already travels in) the one in front of it. `index` is the
+// inside's refractive index over the outside's: a dielectric's n + h/500
+// (Hartmann's formula at Radiance's mean wavelength of 500 nm), an
+// interface's n1/n2. Radiance's dispersion (its DISPERSE build option) is
+// not modelled: the CMake build of Radiance does not enable it either.
+struct DielectricMaterial {
+  rad::Color inside;
+  rad::Color outside;
+  double index = 1.0;
+  bool interface = false;
 };
 
 // How a material's optional alternate (illum, mirror: 1 string) is set.
@@ -100,8 +119,55 @@ struct BrtdfMaterial {
   FunctionTransform transform;
 };
 
+// mist (Radiance's m_mist): the boundary of a volume whose extinction adds
+// to the medium inside it, with its own albedo and eccentricity when given,
+// and the light sources whose light scatters inside it (object names, a
+// relayed source as "mirror>source"; resolved once the sources are known).
+struct MistMaterial {
+  rad::Color extinction{0.f, 0.f, 0.f};
+  rad::Color albedo{0.f, 0.f, 0.f};
+  double eccentricity = 0;
+  bool has_extinction = false, has_albedo = false, has_eccentricity = false;
+  std::span<const std::string_view> source_names;
+  std::int32_t sources = -1;  // index of its list in RayEngine's table
+};
+
+// BSDF and aBSDF (Radiance's m_bsdf.c): a BSDF from an XML file (bsdf/),
+// oriented by an up vector, plus optional diffuse colours added to its
+// Lambertian parts. BSDF's thickness (an expression, like the up vector's
+// components) makes it a proxy that lets view and shadow rays through.
+struct BsdfMaterial {
+  std::shared_ptr<const bsdf::Bsdf> data;  // shared by every material naming the same file
+  bool aperture = false;                   // aBSDF
+  bool thickness_given = false;            // BSDF (aBSDF has none)
+  cal::ExpressionId thickness{};
+  std::array<cal::ExpressionId, 3> up{};
+  rad::Color front_diffuse, back_diffuse, transmitted_diffuse;  // added to the file's
+  std::span<const double> args;
+  FunctionTransform transform;
+};
+
+// antimatter (Radiance's m_clip): the modifiers it cuts, as clip_set.h's
+// slots, and the material it shows from inside what it cuts (its first
+// string when that is not "void"). clip_set.h gives the rules.
+struct AntimatterMaterial {
+  ClipMask clipped = 0;
+  std::int32_t inside_modifier = parser::kVoid;  // object index of the first modifier, or kVoid
+};
+
+// prism1, prism2 (Radiance's m_direct; prism.h): one or two redirections,
+// each a coefficient and a direction (expressions of the function file).
+struct PrismMaterial {
+  int count = 1;
+  std::array<std::array<cal::ExpressionId, 4>, 2> redirections{};  // coefficient, dx, dy, dz
+  std::span<const double> args;
+  FunctionTransform transform;
+};
+
 using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
-                                    FunctionMaterial, BrtdfMaterial, AnisoMaterial, AshikMaterial, WgmdMaterial>;
+                                    FunctionMaterial, BrtdfMaterial, DielectricMaterial, MistMaterial,
+                                    AntimatterMaterial, AnisoMaterial, AshikMaterial, PrismMaterial, BsdfMaterial,
+                                    WgmdMaterial>;
 
 // The decoded material of every scene object: material objects (and aliases
 // standing for one) have theirs, every other object std::monostate. Only
@@ -115,13 +181,27 @@ class MaterialTable {
     return slot < 0 ? kNone : params_[static_cast<std::size_t>(slot)];
   }
   std::size_t size() const { return slot_.size(); }
+  // The clip_set.h slot of a modifier some antimatter names, else -1 (also
+  // for kVoid and when the scene has no antimatter).
+  int clipSlot(std::int32_t modifier) const {
+    if (clip_slot_.empty() || modifier < 0) return -1;
+    return clip_slot_[static_cast<std::size_t>(modifier)];
+  }
 
  private:
   friend MaterialTable buildMaterials(const parser::Scene& scene, FunctionCompiler& functions);
   static const MaterialParams kNone;
   std::vector<std::int32_t> slot_;  // per object: index into params_, or -1
   std::vector<MaterialParams> params_;
+  std::vector<std::int8_t> clip_slot_;  // per object, once an antimatter is read (then a count)
 };
+
+// Decodes antimatter object `object` (antimatter.cpp), giving slots in
+// `clip_slots` (per object, -1 none, then how many are given) to the modifiers it names. Throws
+// parser::SceneError naming it for no modifier, an undefined one or too many
+// clipped modifiers in the scene.
+AntimatterMaterial decodeAntimatter(const parser::Scene& scene, std::size_t object,
+                                    std::vector<std::int8_t>& clip_slots);
 
 // Decodes every material of the scene. Throws parser::SceneError for the
 // first object the engine cannot render and for bad argument counts.
