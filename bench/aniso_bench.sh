@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The anisotropic materials' cost (issue 16): one room whose floor and ball
-# are, in turn, plastic, plastic2, metal, metal2, trans, trans2 and ashik2
-# (the anisotropic ones oriented by a function file, each beside its
-# isotropic relative with the mean of its roughnesses), rendered direct only
+# are, in turn, plastic, plastic2, metal, metal2, trans, trans2, ashik2 and
+# WGMDfunc (given plastic2's lobe; the anisotropic ones oriented by a
+# function file, each beside its isotropic relative with the mean of its
+# roughnesses), rendered direct only
 # (-ab 0, their rough specular rays traced). For each: tpict's rays per
 # second on one thread and its time relative to plastic's, and, side by
 # side, real rpict's time and rpict/tpict. (The two count rays differently:
@@ -35,8 +36,9 @@ declare -A material=(
   [trans]="void trans m 0 0 7 .6 .7 .5 .2 .1 .6 .5"
   [trans2]="void trans2 m 4 circ_x circ_y circ_z brush.cal 0 8 .6 .7 .5 .2 .05 .15 .6 .5"
   [ashik2]="void ashik2 m 4 circ_x circ_y circ_z brush.cal 0 8 .3 .25 .2 .4 .4 .4 400 40"
+  [WGMDfunc]="void WGMDfunc m 13 void .2 .05 .15 void 0 0 0 void circ_x circ_y circ_z brush.cal 0 9 .4 .32 .24 0 0 0 0 0 0"
 )
-order=(plastic plastic2 metal metal2 trans trans2 ashik2)
+order=(plastic plastic2 metal metal2 trans trans2 ashik2 WGMDfunc)
 for name in "${order[@]}"; do
   cat > "$work/$name.rad" <<RAD
 void light lamp 0 0 3 30 30 30

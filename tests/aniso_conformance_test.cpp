@@ -1,7 +1,7 @@
 // tpict against real rpict on scenes of our own with the anisotropic
-// materials (issue 16): plastic2, metal2, trans2 and ashik2, oriented by
-// constant vectors and by a function file's, with transforms and a
-// texture. tests/data/aniso/NAME_rpict.hdr was rendered by
+// materials (issue 16): plastic2, metal2, trans2, ashik2 and WGMDfunc,
+// oriented by constant vectors and by a function file's, with transforms
+// and a texture. tests/data/aniso/NAME_rpict.hdr was rendered by
 // make_references.sh there (README.md gives the commands), direct only and
 // deterministic; ours, run the same way, must have the mean luminance within
 // 1% and no fewer pixels within 5% than rpict against itself under other
@@ -27,7 +27,8 @@ TEST_P(AnisoConformance, MatchesRpict) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, AnisoConformance,
                          ::testing::Values(RpictScene{"metal2", 0.7884}, RpictScene{"plastic2", 1.0},
-                                           RpictScene{"trans2", 0.8861}, RpictScene{"ashik2", 0.7760}),
+                                           RpictScene{"trans2", 0.8861}, RpictScene{"ashik2", 0.7760},
+                                           RpictScene{"wgmd", 0.9464}),
                          [](const ::testing::TestParamInfo<RpictScene>& i) { return i.param.name; });
 
 }  // namespace

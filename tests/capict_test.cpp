@@ -337,8 +337,9 @@ pd sphere databall 0 0 4 3.3 2.2 1.2 .3
 // The anisotropic materials split as their isotropic relatives: their
 // ambient parts indirect diffuse, their rough specular rays (reflected and,
 // for trans2, transmitted; ashik2's) indirect glossy, their parts towards
-// the sources direct. Every spacing 1 still gives tpict's picture, with the
-// ambient calculation too, and the breakable buffers hold their share.
+// the sources direct; WGMDfunc's mirror and straight-through rays indirect
+// specular. Every spacing 1 still gives tpict's picture, with the ambient
+// calculation too, and the breakable buffers hold their share.
 TEST_F(Capict, AnisotropicMaterialsEverySpacingOneEqualsTpict) {
   write("an.cal", "circ_x = -Py; circ_y = Px; circ_z = 0;\nwob_x = .05*sin(9*Pz); wob_y = 0; wob_z = 0;\n");
   write("an.rad", R"(void plastic wall 0 0 5 .6 .6 .6 0 0
@@ -348,19 +349,24 @@ void plastic2 circles 10 circ_x circ_y circ_z an.cal -rz 20 -t 2 2 0 0 6 .5 .3 .
 void texfunc wobble 4 wob_x wob_y wob_z an.cal 0 0
 wobble trans2 veil 6 0 0 1 . -rx 30 0 8 .6 .8 .6 .04 .1 .3 .6 .5
 void ashik2 satin 8 circ_x circ_y circ_z an.cal -t 2.8 2.6 0 0 8 .2 .2 .3 .4 .4 .3 300 30
+void colorfunc blue 4 .5 .7 1 . 0 0
+void WGMDfunc wg 13 inherit .3 .04 .2 blue .3 0 0 void 1 0 0 . 0 9 .2 .2 .2 .1 .1 .1 0 0 0
+void WGMDfunc chrome 13 void .5 0 0 void 0 0 0 void 0 0 1 . 0 9 .1 .1 .1 0 0 0 0 0 0
 !genbox wall room 4 4 3 -i
 panel polygon lamp 0 0 12 1.5 1.5 2.99  1.5 2.5 2.99  2.5 2.5 2.99  2.5 1.5 2.99
 brushed polygon plate 0 0 12 .5 .5 .01  2 .5 .01  2 2 .01  .5 2 .01
 circles ring disc 0 0 8 2 2 .02  0 0 1  0 .8
 veil polygon screen 0 0 12 .3 3 .1  1.3 3 .1  1.3 3 1.5  .3 3 1.5
 satin sphere ball 0 0 4 2.8 2.6 .5 .4
+wg polygon pane 0 0 12 2.2 1.2 .1  3.4 1.2 .1  3.4 1.2 1.4  2.2 1.2 1.4
+chrome sphere cball 0 0 4 1 1.2 .4 .3
 )");
   for (const std::string& ambient : {std::string("-ab 0 -av .05 .05 .05"), std::string("-ab 1 -aa 0 -ad 32 -as 0")}) {
     const rad::Picture t = render("tpict", ambient, "an.rad");
     const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1 -oe an.exr", "an.rad");
     ASSERT_EQ(t.pixels.size(), c.pixels.size());
     EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
-    for (const char* buffer : {"indirect_diffuse", "indirect_glossy"}) {
+    for (const char* buffer : {"indirect_diffuse", "indirect_glossy", "indirect_specular"}) {
       double sum = 0;
       for (const auto& p : rad::readExrFile((dir_ / "an.exr").string(), buffer).pixels) sum += p[1];
       EXPECT_GT(sum, 0.0) << buffer << " " << ambient;

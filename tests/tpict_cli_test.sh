@@ -132,8 +132,14 @@ errors)
   expect_fail_with 2 "tpict: missing.rad: cannot open file: No such file or directory" "$TPICT" missing.rad
   printf 'void plastic p 0 0 4 1 1 1 0\n' > bad.rad
   expect_fail_with 1 "tpict: bad.rad:1: plastic 'p': expected 5 real arguments, got 4" "$TPICT" bad.rad
-  printf 'void plastic p 0 0 5 1 1 1 0 0\nvoid WGMDfunc wg 13 0 .1 .1 0 0 .1 .1 0 0 0 0 0 .\n0\n9 .5 .5 .5 .05 0 0 0 0 0\nwg sphere s 0 0 4 0 0 0 1\n' > unsup.rad
-  expect_fail_with 1 "not supported yet" "$TPICT" unsup.rad
+  # Every primitive type renders now; a BSDF tensor tree is still refused.
+  printf '<WindowElement><Optical><Layer><DataDefinition><IncidentDataStructure>TensorTree3</IncidentDataStructure></DataDefinition></Layer></Optical></WindowElement>\n' > tree.xml
+  printf 'void BSDF b 6 0 tree.xml 0 0 1 .\n0\n0\nb sphere s 0 0 4 0 0 0 1\n' > unsup.rad
+  expect_fail_with 1 "tensor tree BSDFs are not supported yet" "$TPICT" unsup.rad
+  # WGMDfunc naming a modifier that is not there (rpict stops on it too, at
+  # the first ray that needs it).
+  printf 'void plastic p 0 0 5 1 1 1 0 0\nvoid WGMDfunc wg 13 shine .1 .1 .1 void 0 0 0 void 1 0 0 .\n0\n9 .5 .5 .5 .05 0 0 0 0 0\nwg sphere s 0 0 4 0 0 0 1\n' > wgmd.rad
+  expect_fail_with 1 "tpict: wgmd.rad:2: WGMDfunc 'wg': unknown specular reflection modifier 'shine'" "$TPICT" wgmd.rad
   # antimatter cutting a modifier not defined before it (rpict only warns:
   # the hole would silently be missing).
   printf 'void plastic p 0 0 5 1 1 1 0 0\nvoid antimatter a 2 void wal 0 0\na sphere s 0 0 4 0 0 0 1\n' > anti.rad

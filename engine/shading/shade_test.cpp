@@ -370,14 +370,10 @@ TEST(Shade, DeterministicAndComponentsSum) {
   }
 }
 
-TEST(Shade, UnsupportedTypeNamesFirstUse) {
-  try {
-    const World w("void plastic p 0 0 5 .5 .5 .5 0 0\nvoid WGMDfunc wg 13 0 .1 .1 0 0 .1 .1 0 0 0 0 0 .\n0\n9 .5 .5 .5 .05 0 0 0 0 0\nwg sphere s 0 0 4 0 0 0 1\n");
-    (void)w.engine();
-    FAIL() << "no error";
-  } catch (const parser::SceneError& e) {
-    EXPECT_EQ(std::string(e.what()), "type 'WGMDfunc' not supported yet: first used at t.rad:2");
-  }
+// Every primitive type renders now (WGMDfunc was the last one refused; the
+// message for a refused type is parser/scene_test.cpp's): what is refused
+// when the engine is made is a scene it cannot render as asked.
+TEST(Shade, ScenesItCannotRenderAreRefusedAtLoad) {
   EXPECT_THROW((void)World("void light l 0 0 3 1 1 1\nl cone c 0 0 0 0 0 1 1 .5\n").engine(), parser::SceneError);
   RenderOptions o;  // Russian roulette needs a weight to promote survivors to
   o.max_reflections = -4;

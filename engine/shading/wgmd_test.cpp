@@ -56,6 +56,43 @@ TEST(Wgmd, ArgumentsThatSayPlastic2GivePlastic2) {
              value("void plastic2 m 4 0 1 0 .\n0\n6 .5 .4 .3 .06 .05 .2\n"));
 }
 
+// Equal roughnesses make the W-G-M-D lobe isotropic: its closed form for a
+// sun in direction l seen straight down (h = l - v, the flat floor widening
+// the roughness by the sun's size), whatever the orientation vector.
+TEST(Wgmd, EqualRoughnessIsTheIsotropicWardLobe) {
+  const FunctionFiles files;
+  const Vec3 l = Vec3(.1, .12, 1).normalized();
+  const auto value = [&](const std::string& u) {
+    return fromAbove(World(floorOf("void WGMDfunc m 13 void .06 .1 .1 void 0 0 0 void " + u +
+                                       " .\n0\n9 .3 .3 .3 0 0 0 0 0 0\n",
+                                   l))
+                         .engine(directOnly(files)));
+  };
+  const Vec3 h = l + Vec3(0, 0, 1);
+  const double a2 = .1 * .1 + kOmega / (4 * kPi);
+  const double hn2 = h.z() * h.z();
+  const double lobe = std::exp(-(h.dot(h) - hn2) / hn2 / a2) * h.dot(h) / (kPi * hn2 * hn2 * a2);
+  const double v = 1e4 * kOmega * l.z() * (.3 / kPi + .06 * lobe);
+  const rad::Color along_x = value("1 0 0");
+  expectColor(along_x, v, v, v, 1e-5);
+  expectSame(value("1 1 0"), along_x);
+  expectSame(value("0 .3 .1"), along_x);
+}
+
+// No specular part (the number 0, or an expression that is 0 where it is
+// seen) leaves the diffuse reflection exactly: C cos / pi towards the sun.
+TEST(Wgmd, ZeroSpecularGivesTheDiffusePartExactly) {
+  const FunctionFiles files;
+  files.write("w.cal", "none = 0;\n");
+  const Vec3 l = Vec3(-.2, .3, 1).normalized();
+  const double d = 1e4 * kOmega * l.z() / kPi;
+  for (const char* spec : {"0 .1 .1", "none .1 .1"}) {
+    const std::string m = std::string("void WGMDfunc m 13 void ") + spec +
+                          " void 0 0 0 void 1 0 0 w.cal\n0\n9 .3 .2 .1 0 0 0 0 0 0\n";
+    expectColor(fromAbove(World(floorOf(m, l)).engine(directOnly(files))), .3 * d, .2 * d, .1 * d, 1e-6);
+  }
+}
+
 // A zero roughness is a mirror: its colour raised by m_wgmdf.c's Fresnel
 // estimate, the diffuse parts lowered by it, and lowered again towards the
 // sources; the mirror ray straight up meets the sun itself.
