@@ -451,6 +451,32 @@ crystal sphere ball 0 0 4 1 2.4 .5 .4
   }
 }
 
+// Every material issue 16 added, together in one scene
+// (tests/data/all_materials/all.rad: dielectric, interface, plastic2,
+// metal2, trans2, ashik2, WGMDfunc, antimatter, prism1, prism2, mist, BSDF
+// and aBSDF): each splits as the README's component table says, and where
+// they meet (a spotlight in mist seen beside a glass of water, prisms
+// redirecting the lamp onto anisotropic surfaces, a BSDF window reflecting
+// them) every spacing 1 still gives tpict's picture byte for byte, direct
+// only and with the ambient calculation (uncached), and every breakable
+// buffer holds its share.
+TEST_F(Capict, AllNewMaterialsTogetherEverySpacingOneEqualsTpict) {
+  const fs::path data = fs::path(CAPICT_SOURCE_DIR) / "tests" / "data" / "all_materials";
+  for (const char* file : {"all.rad", "all.cal", "quarter_rows.xml"}) fs::copy_file(data / file, dir_ / file);
+  for (const std::string& ambient :
+       {std::string("-ab 0 -av .05 .05 .05 -st .05"), std::string("-ab 1 -aa 0 -ad 16 -as 0 -st .05")}) {
+    const rad::Picture t = render("tpict", ambient, "all.rad");
+    const rad::Picture c = render("capict", ambient + " -ps 1 -psa 1 -pss 1 -psg 1 -psr 1 -oe all.exr", "all.rad");
+    ASSERT_EQ(t.pixels.size(), c.pixels.size());
+    EXPECT_TRUE(bytes(t) == bytes(c)) << ambient;
+    for (const char* buffer : {"indirect_diffuse", "indirect_specular", "indirect_glossy", "glass_reflection"}) {
+      double sum = 0;
+      for (const auto& p : rad::readExrFile((dir_ / "all.exr").string(), buffer).pixels) sum += p[1];
+      EXPECT_GT(sum, 0.0) << buffer << " " << ambient;
+    }
+  }
+}
+
 // Narrow white plastic strips, 2-3 cells wide, between the corners of the
 // indirect pass (spacing 8), against nothing, in front of a mirror (which has
 // no breakable component) and in front of glass (which has only its
