@@ -25,7 +25,7 @@ constexpr std::array kSupported{
     Type::texdata, Type::mixdata, Type::colorpict, Type::mixpict, Type::brighttext, Type::colortext,
     Type::mixtext, Type::spectrum, Type::specfile, Type::specfunc, Type::specdata, Type::specpict,
     Type::plasfunc, Type::metfunc, Type::transfunc, Type::BRTDfunc, Type::plasdata, Type::metdata, Type::transdata,
-    Type::plastic2, Type::metal2, Type::trans2, Type::ashik2,
+    Type::plastic2, Type::metal2, Type::trans2, Type::ashik2, Type::WGMDfunc,
     Type::BSDF, Type::aBSDF,
     Type::dielectric, Type::interface, Type::mist,
     Type::antimatter, Type::prism1, Type::prism2,
@@ -240,6 +240,8 @@ MaterialParams decode(const parser::Scene& scene, const parser::Object& o, Funct
       return decodeAniso(scene, o, functions);
     case Type::ashik2:
       return decodeAshik(scene, o, functions);
+    case Type::WGMDfunc:
+      return decodeWgmd(scene, o, functions);
     case Type::BSDF:
     case Type::aBSDF:
       return decodeBsdf(scene, o, functions, bsdf_files);
@@ -341,6 +343,7 @@ bool isTransparent(const MaterialParams& m) {
   if (const auto* n = std::get_if<NormalMaterial>(&m)) return n->has_transmission;
   if (const auto* b = std::get_if<BrtdfMaterial>(&m)) return b->transparent;
   if (const auto* a = std::get_if<AnisoMaterial>(&m)) return a->kind == AnisoMaterial::Kind::trans;
+  if (const auto* w = std::get_if<WgmdMaterial>(&m)) return w->transparent;
   if (const auto* b = std::get_if<BsdfMaterial>(&m)) return b->aperture;  // Radiance's T_TRANSP
   return false;
 }

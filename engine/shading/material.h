@@ -14,6 +14,7 @@
 #include "engine/shading/anisotropic.h"
 #include "engine/shading/clip_set.h"
 #include "engine/shading/pattern.h"
+#include "engine/shading/wgmd.h"
 #include "parser/scene.h"
 #include "rad/color.h"
 #include "rad/data_file.h"
@@ -166,7 +167,8 @@ struct PrismMaterial {
 
 using MaterialParams = std::variant<std::monostate, NormalMaterial, GlassMaterial, MirrorMaterial, EmitterMaterial,
                                     FunctionMaterial, BrtdfMaterial, DielectricMaterial, MistMaterial,
-                                    AntimatterMaterial, AnisoMaterial, AshikMaterial, PrismMaterial, BsdfMaterial>;
+                                    AntimatterMaterial, AnisoMaterial, AshikMaterial, PrismMaterial, BsdfMaterial,
+                                    WgmdMaterial>;
 
 // The decoded material of every scene object: material objects (and aliases
 // standing for one) have theirs, every other object std::monostate. Only
