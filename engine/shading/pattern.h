@@ -104,6 +104,10 @@ class FunctionCompiler {
   // The data file string argument `arg` names, read once however many use
   // it, kept as long as the Patterns.
   const rad::DataSet* dataFile(const parser::Object& o, std::size_t arg);
+  // Asks for the pattern chain from object `modifier` (patterns and
+  // textures only) to have its Patterns::Entry, as a material's own
+  // modifier has: WGMDfunc's independent modifiers.
+  void walkChain(std::int32_t modifier);
   // Where the file string argument `arg` names is found (along the function
   // path); an error naming the object, calling it `what`, when nowhere.
   std::string findFile(const parser::Object& o, std::size_t arg, const char* what);

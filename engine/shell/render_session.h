@@ -16,6 +16,7 @@
 #include "engine/tracer.h"
 #include "parser/scene.h"
 #include "rad/header.h"
+#include "rad/raypath.h"
 #include "rad/view.h"
 
 namespace engine {
@@ -27,8 +28,11 @@ class RenderSession {
   // (rad::environmentLookup(environ)): $VAR words take their values from it,
   // and RAYPATH tells where the scene's inline xform commands find files.
   // `cancel` (may be null): the flag main()'s signal handler sets (cancel.h).
+  // `library` is the toolchain's own library (rad::toolchainLibrary of the
+  // program's path), searched after RAYPATH.
   RenderSession(const std::vector<std::string>& argv, const ExtraOptions& extra,
-                const rad::EnvironmentLookup& environment, const CancelFlag* cancel = nullptr);
+                const rad::EnvironmentLookup& environment, const CancelFlag* cancel = nullptr,
+                std::string library = rad::toolchainLibrary({}));
   ~RenderSession();
 
   // Prints -defaults or -version when asked for; true if it did (then exit 0).
