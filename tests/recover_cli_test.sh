@@ -252,10 +252,12 @@ ambient_signal)
   # The ambient file after SIGTERM holds whole records only (67 bytes each
   # after the header and its 2-byte magic), and the next run loads them.
   # shellcheck disable=SC2086
-  "$TPICT" $VIEW -x 200 -y 400 -ab 1 -aa .1 -ad 256 -as 64 -af amb.af room.rad > part.hdr 2> err &
+  # One thread and a picture that takes seconds even on an idle machine;
+  # the signal comes after 0.5 s of CPU time, whatever the load.
+  "$TPICT" $VIEW -x 400 -y 800 -n 1 -ab 1 -aa .1 -ad 256 -as 64 -af amb.af room.rad > part.hdr 2> err &
   pid=$!
   running_until_bigger amb.af 0 $pid || fail "no ambient file"
-  sleep 1
+  busy_for $pid 50 || fail "ended before 0.5 s of CPU time"
   kill -s TERM $pid
   wait $pid
   status=$?

@@ -132,10 +132,10 @@ errors)
   expect_fail_with 2 "tpict: missing.rad: cannot open file: No such file or directory" "$TPICT" missing.rad
   printf 'void plastic p 0 0 4 1 1 1 0\n' > bad.rad
   expect_fail_with 1 "tpict: bad.rad:1: plastic 'p': expected 5 real arguments, got 4" "$TPICT" bad.rad
-  # Every primitive type renders now; a BSDF tensor tree is still refused.
+  # A tensor tree without visible-light data is refused at load, naming the file.
   printf '<WindowElement><Optical><Layer><DataDefinition><IncidentDataStructure>TensorTree3</IncidentDataStructure></DataDefinition></Layer></Optical></WindowElement>\n' > tree.xml
   printf 'void BSDF b 6 0 tree.xml 0 0 1 .\n0\n0\nb sphere s 0 0 4 0 0 0 1\n' > unsup.rad
-  expect_fail_with 1 "tensor tree BSDFs are not supported yet" "$TPICT" unsup.rad
+  expect_fail_with 1 "tpict: unsup.rad:1: BSDF 'b': tree.xml:1: no visible-light tensor tree" "$TPICT" unsup.rad
   # WGMDfunc naming a modifier that is not there (rpict stops on it too, at
   # the first ray that needs it).
   printf 'void plastic p 0 0 5 1 1 1 0 0\nvoid WGMDfunc wg 13 shine .1 .1 .1 void 0 0 0 void 1 0 0 .\n0\n9 .5 .5 .5 .05 0 0 0 0 0\nwg sphere s 0 0 4 0 0 0 1\n' > wgmd.rad
