@@ -35,8 +35,11 @@ class ParallelismLimit {
 };
 
 RenderSession::RenderSession(const std::vector<std::string>& argv, const ExtraOptions& extra,
-                             const rad::EnvironmentLookup& environment, const CancelFlag* cancel)
-    : program_(programName(argv)), cmd_(parseRenderCommand(argv, extra, environment)), cancel_(cancel) {}
+                             const rad::EnvironmentLookup& environment, const CancelFlag* cancel,
+                             std::string library)
+    : program_(programName(argv)), cmd_(parseRenderCommand(argv, extra, environment)), cancel_(cancel) {
+  cmd_.library = std::move(library);
+}
 
 
 bool RenderSession::answerInfoRequest() const {
@@ -83,6 +86,7 @@ void RenderSession::prepare() {
 
   parser::ParseOptions scene_options;
   scene_options.commands.raypath = cmd_.raypath;
+  scene_options.commands.library = cmd_.library;
   // .rad files, '!' commands, or one octree (its cube and header kept, as rpict's).
   parser::SceneInput input;
   if (!cmd_.scene_files.empty()) {
@@ -102,7 +106,7 @@ void RenderSession::prepare() {
   std::optional<SceneCube> cube;
   if (input.cube) cube = SceneCube{Vec3(input.cube->origin[0], input.cube->origin[1], input.cube->origin[2]), input.cube->size};
   RenderOptions render = cmd_.render;
-  render.function_path = rad::withToolchainLibrary(cmd_.raypath);
+  render.function_path = rad::withToolchainLibrary(cmd_.raypath, cmd_.library);
   if (render.uncorrelated)
     render.seed = static_cast<std::uint64_t>(
         std::chrono::system_clock::now().time_since_epoch().count());
@@ -322,7 +326,9 @@ int runRenderer(int argc, char** argv, const rad::EnvironmentLookup& environment
   return rad::runProgram(name, [&] {
     int cancelled = 0;
     {
-      RenderSession session(args, program.options, environment, cancel);
+      // The installed program's library is beside its bin/ (rad/raypath.h).
+      RenderSession session(args, program.options, environment, cancel,
+                            rad::toolchainLibrary(rad::executablePath()));
       if (session.answerInfoRequest()) return 0;
       if (const std::string& errors = session.command().files.error_file; !errors.empty()) {
         // rpict's -e: messages from here on are appended to the file, after
