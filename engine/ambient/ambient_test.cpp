@@ -317,7 +317,7 @@ TEST(AmbientLeak, ARecordIsNotUsedAcrossTheWallItFlagged) {
     calc.ambient(floorQuery(), s, env, nullptr, test);
     ASSERT_EQ(calc.cacheSize(), 1u);
     ASSERT_NE(calc.records()[0].corral, 0u);
-    const AmbientRecord& rec = calc.records()[0];
+    const AmbientRecord rec = calc.records()[0];  // records() returns a copy
     const double du = across.dot(rec.u_axis.cast<double>()) / rec.radius_world[0];
     const double dv = across.dot(rec.v_axis.cast<double>()) / rec.radius_world[1];
     ASSERT_LT(du * du + dv * dv, 0.2 * 0.2) << rec.radius_world[0] << " " << rec.radius_world[1];  // within reach
